@@ -3,6 +3,7 @@
 // integers, locale independence.
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <charconv>
 #include <clocale>
 #include <cmath>
@@ -152,4 +153,139 @@ TEST_CASE("number runs inside brackets convert exactly as std::from_chars, with 
     const Token& close = lx.next();
     CHECK(close.kind == TokenKind::ArrayEnd);
     CHECK(close.line == lines);
+}
+
+namespace {
+
+/// Lexes `[ ... ]` of numbers with Lexer::numberRun, falling back to next() wherever a run
+/// stops (as the parser does), and returns every value as a float and, for integers, an int.
+struct RunValues {
+    std::vector<float> floats;
+    std::vector<std::int32_t> ints;
+    std::vector<bool> intKnown;
+};
+RunValues lexNumberRuns(const std::string& text, LexOptions options, std::size_t count) {
+    SourceManager sm;
+    FileId id = sm.addMemory("run.rib", text);
+    auto s = sm.stream(id);
+    Lexer lx(*s, id, options);
+    RunValues out;
+    REQUIRE(lx.next().kind == TokenKind::ArrayBegin);
+    while (out.floats.size() < count) {
+        std::vector<float> f;
+        std::vector<std::int32_t> i;
+        const Lexer::NumberRun run = lx.numberRun(f, i, true);
+        // A run keeps integers only while it has seen no real: ints are known for all-integer runs.
+        for (std::size_t k = 0; k < f.size(); ++k) {
+            out.floats.push_back(f[k]);
+            out.ints.push_back(run.real ? 0 : i[k]);
+            out.intKnown.push_back(!run.real);
+        }
+        if (run.count > 0) continue;
+        const Token& t = lx.next();
+        REQUIRE((t.kind == TokenKind::Real || t.kind == TokenKind::Integer));
+        out.floats.push_back(t.f);
+        out.ints.push_back(t.kind == TokenKind::Integer ? t.i : 0);
+        out.intKnown.push_back(true);
+    }
+    CHECK(lx.next().kind == TokenKind::ArrayEnd);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("number runs give next()'s values for every binary number code", "[numbers][binary]") {
+    // Random 0200-0203 integers, 0204-0217 fixed point and 0244 floats, in groups of one
+    // kind (as writers emit them), each compared with the token next() makes. An array of
+    // integers only checks the integer values too (a run keeps them until its first real).
+    std::mt19937_64 rng(4242);
+    auto makeArray = [&](bool integersOnly, std::size_t& count) {
+        std::string text = "[";
+        count = 0;
+        for (int group = 0; group < 400; ++group) {
+            const unsigned kind = integersOnly ? 0 : static_cast<unsigned>(rng() % 3);
+            const int n = 1 + static_cast<int>(rng() % 30);
+            for (int k = 0; k < n; ++k, ++count) {
+                if (kind == 2) {
+                    text += static_cast<char>(0244);
+                    std::uint32_t bits = static_cast<std::uint32_t>(rng());
+                    if ((bits & 0x7F800000u) == 0x7F800000u) bits &= 0xBFFFFFFFu;   // no NaN or Inf
+                    for (int s = 24; s >= 0; s -= 8) text += static_cast<char>((bits >> s) & 0xFF);
+                } else {
+                    const unsigned width = static_cast<unsigned>(rng() % 4);
+                    const unsigned fraction = kind == 0 ? 0 : 1 + static_cast<unsigned>(rng() % 3);
+                    text += static_cast<char>(0200 + 4 * fraction + width);
+                    for (unsigned b = 0; b <= width; ++b) text += static_cast<char>(rng() & 0xFF);
+                }
+            }
+        }
+        return text + "]";
+    };
+    for (const bool integersOnly : {false, true}) {
+        std::size_t count = 0;
+        const std::string text = makeArray(integersOnly, count);
+        for (const bool unsignedInts : {false, true}) {
+            LexOptions options;
+            options.unsignedBinaryIntegers = unsignedInts;
+            const RunValues runs = lexNumberRuns(text, options, count);
+            std::vector<float> tokenFloats;
+            std::vector<std::int32_t> tokenInts;
+            for (const Token& t : test::lexAll(text, options)) {
+                if (t.kind != TokenKind::Real && t.kind != TokenKind::Integer) continue;
+                tokenFloats.push_back(t.f);
+                tokenInts.push_back(t.kind == TokenKind::Integer ? t.i : 0);
+            }
+            REQUIRE(tokenFloats.size() == count);
+            REQUIRE(runs.floats.size() == count);
+            int mismatches = 0;
+            std::size_t intsCompared = 0;
+            for (std::size_t k = 0; k < count; ++k) {
+                if (std::bit_cast<std::uint32_t>(runs.floats[k]) != std::bit_cast<std::uint32_t>(tokenFloats[k]))
+                    ++mismatches;
+                if (runs.intKnown[k]) {
+                    ++intsCompared;
+                    if (runs.ints[k] != tokenInts[k]) ++mismatches;
+                }
+            }
+            CHECK(mismatches == 0);
+            if (integersOnly) CHECK(intsCompared == count);
+        }
+    }
+}
+
+TEST_CASE("short numbers at the start of a buffer convert as std::from_chars", "[numbers]") {
+    // The vector fast path needs the bytes before a number; the first number of a window
+    // takes the word-at-a-time path instead. Each number here is its own buffer.
+    std::mt19937_64 rng(99);
+    int mismatches = 0;
+    for (int i = 0; i < 20000; ++i) {
+        std::string text;
+        if (rng() % 3 == 0) text += '-';
+        const int digits = 1 + static_cast<int>(rng() % 18);
+        std::string d;
+        for (int k = 0; k < digits; ++k) d += static_cast<char>('0' + rng() % 10);
+        const bool integer = digits <= 9 && rng() % 3 == 0;
+        if (integer) {
+            text += d;
+        } else {
+            const int point = static_cast<int>(rng() % static_cast<unsigned>(digits + 1));
+            text += d.substr(0, static_cast<std::size_t>(point)) + "." + d.substr(static_cast<std::size_t>(point));
+        }
+        const std::size_t length = text.size();
+        text += std::string(48, ' ');   // room for the word loads, as in a real window
+        const std::vector<Token> tokens = test::lexAll(text);
+        REQUIRE(tokens.size() == 2);
+        float expected = 0;
+        std::from_chars(text.data(), text.data() + length, expected);
+        if (integer) {
+            std::int64_t v = 0;
+            std::from_chars(text.data(), text.data() + length, v);
+            if (tokens[0].kind != TokenKind::Integer || tokens[0].i != v) ++mismatches;
+            if (expected == 0) expected = 0.0f;   // integer -0 is 0
+        } else if (tokens[0].kind != TokenKind::Real) {
+            ++mismatches;
+        }
+        if (std::bit_cast<std::uint32_t>(tokens[0].f) != std::bit_cast<std::uint32_t>(expected)) ++mismatches;
+    }
+    CHECK(mismatches == 0);
 }

@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # Extra registrations of the renderer's part: the geom (triangulation) suite, private
 # kernel headers for the render suite, and the ribrender tool tests.
-librib_add_test_suite(geom_tests DIR ${CMAKE_CURRENT_LIST_DIR}/geom DEPS rib_geom)
+if(TARGET rib_geom)   # built only with the importers or the renderer
+  librib_add_test_suite(geom_tests DIR ${CMAKE_CURRENT_LIST_DIR}/geom DEPS rib_geom)
+endif()
 if(TARGET render_tests)
   # Kernel tests aim rays at exact edges through the private intersection headers.
   target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/librib/render/src)

@@ -6,6 +6,18 @@
 
 namespace rib::detail {
 
+namespace {
+/// `'text'` for messages (built by append: GCC 12 warns falsely on "'" + std::string at -O3).
+std::string quoted(std::string_view text) {
+    std::string s;
+    s.reserve(text.size() + 2);
+    s += '\'';
+    s += text;
+    s += '\'';
+    return s;
+}
+}  // namespace
+
 void Binder::reset() {
     m_open = false;
     m_errored = false;
@@ -67,7 +79,7 @@ void Binder::add(const Token& t, const Lexer& lexer, FileId file) {
         case TokenKind::Real:
             if (t.overflow && !t.binary)
                 m_report(DiagCode::NumberOutOfRange, t.range(file),
-                         "'" + std::string(lexer.text(t)) + "' is beyond the range of a 32-bit float");
+                         quoted(lexer.text(t)) + " is beyond the range of a 32-bit float");
             if (m_inArray) {
                 if (m_cur.kind == RawKind::StringArray) {
                     error(DiagCode::MixedArray, t.range(file), "array mixes strings and numbers");
@@ -159,6 +171,7 @@ void Binder::bulk(Lexer& lexer) {
     const Lexer::NumberRun run = lexer.numberRun(m_floats, m_ints, intsActive);
     if (run.count == 0) return;
     m_cur.count += run.count;
+    m_cur.binaryReal |= run.binaryReal;
     if (run.real || m_cur.kind == RawKind::FloatArray) {
         m_ints.resize(m_cur.intFirst);
         m_cur.kind = RawKind::FloatArray;
@@ -203,8 +216,8 @@ const char* kindName(ArgKind k) {
 }  // namespace
 
 std::string Binder::expectation(const RequestInfo& info) const {
-    if (info.signature.empty()) return "'" + std::string(info.name) + "' takes no arguments";
-    return "'" + std::string(info.name) + "' expects " + std::string(info.signature);
+    if (info.signature.empty()) return quoted(info.name) + " takes no arguments";
+    return quoted(info.name) + " expects " + std::string(info.signature);
 }
 
 Value Binder::scalarValue(const Raw& x, ValueType type) const {

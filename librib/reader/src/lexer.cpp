@@ -16,6 +16,10 @@
 #include <cmath>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace rib {
 
 std::string_view toString(TokenKind k) {
@@ -76,6 +80,9 @@ inline std::uint64_t readBE(const char* p, unsigned n) {
     return v;
 }
 
+/// Binary codes numberRun decodes itself: integers, fixed point and 32-bit floats.
+inline bool isBinaryNumber(unsigned char c) { return (c >= 0200 && c <= 0217) || c == 0244; }
+
 inline float floatFromBE(const char* p) {
     return std::bit_cast<float>(static_cast<std::uint32_t>(readBE(p, 4)));
 }
@@ -133,7 +140,12 @@ std::string_view Lexer::stringValue(const Token& t) const {
 
 void Lexer::floatArray(const Token& t, float* out) const {
     const char* p = m_data + (t.valueBegin - m_base);
-    for (std::uint32_t k = 0; k < t.valueSize; ++k) out[k] = floatFromBE(p + 4 * k);
+    // A word load and a byte swap per element (the compiler vectorises this loop).
+    for (std::uint32_t k = 0; k < t.valueSize; ++k) {
+        std::uint32_t word;
+        std::memcpy(&word, p + 4 * std::size_t{k}, 4);
+        out[k] = std::bit_cast<float>(__builtin_bswap32(word));
+    }
 }
 
 std::string_view Lexer::nameText(const Token& t) const {
@@ -143,9 +155,9 @@ std::string_view Lexer::nameText(const Token& t) const {
 
 namespace {
 std::string octal(unsigned v) {
-    char buf[8];
-    auto r = std::to_chars(buf, buf + sizeof buf, v, 8);
-    return "0" + std::string(buf, r.ptr);
+    char buf[16] = {'0'};   // the leading 0 of C's octal notation
+    auto r = std::to_chars(buf + 1, buf + sizeof buf, v, 8);
+    return std::string(buf, r.ptr);
 }
 }  // namespace
 
@@ -349,9 +361,7 @@ inline unsigned leadingDigits(std::uint64_t v) {
     const std::uint64_t c = ((v & 0xF0F0F0F0F0F0F0F0u) ^ 0x3030303030303030u) |
                             (((v + 0x0606060606060606u) & 0xF0F0F0F0F0F0F0F0u) ^ 0x3030303030303030u);
     const std::uint64_t nonzero = (((c & 0x7F7F7F7F7F7F7F7Fu) + 0x7F7F7F7F7F7F7F7Fu) | c) & 0x8080808080808080u;
-    // Bit 63 is forced so that the count needs no zero test: eight digits then read as 7,
-    // and the caller's next check (a `.` or a terminator at that byte) fails on the digit.
-    return static_cast<unsigned>(__builtin_ctzll(nonzero | (std::uint64_t{1} << 63))) / 8;
+    return static_cast<unsigned>(std::countr_zero(nonzero)) / 8;   // 64 / 8 when all are digits
 }
 
 /// Value of the first n (0-8) digit bytes of the word. Shifts are split in two so that
@@ -361,6 +371,15 @@ inline std::uint64_t leadingValue(std::uint64_t v, unsigned n) {
     return eightDigits(((v << s) << s) | ((0x3030303030303030u >> z) >> z));
 }
 
+/// Appends the digits at s (at most 8) to m; returns how many there were.
+[[gnu::always_inline]] inline unsigned appendDigits(const char* s, std::uint64_t& m) {
+    std::uint64_t v;
+    std::memcpy(&v, s, 8);
+    const unsigned n = leadingDigits(v);
+    m = m * kPow10u[n] + leadingValue(v, n);
+    return n;
+}
+
 struct ShortNumber {
     const char* end;
     std::int32_t i;   // integers
@@ -368,43 +387,160 @@ struct ShortNumber {
     bool real;
 };
 
-/// The short forms `-?d{0,7}` and `-?d{0,7}.d{0,7}` (at least one digit) followed by
-/// whitespace or a bracket, with at least 32 readable bytes at w. False for anything else,
-/// and for a real whose double quotient is a float rounding midpoint: scanNumber decides.
-inline bool scanShortNumber(const char* w, ShortNumber& out) {
-    const char* s = w;
-    const bool neg = *s == '-';
-    s += neg;
-    std::uint64_t v;
-    std::memcpy(&v, s, 8);
-    const unsigned n1 = leadingDigits(v);
-    std::uint64_t m = leadingValue(v, n1);
-    s += n1;
-    unsigned n2 = 0;
-    const bool real = *s == '.';
-    if (real) {
-        ++s;
-        std::memcpy(&v, s, 8);
-        n2 = leadingDigits(v);
-        m = m * kPow10u[n2] + leadingValue(v, n2);
-        s += n2;
-    }
-    // n1, n2 <= 7 here: an eighth digit (read as 7, see leadingDigits) fails this test.
-    const char tc = *s;
-    if (n1 + n2 == 0 || !((cls(tc) & kWs) || tc == ']' || tc == '[')) return false;
-    out.end = s;
+/// The result of a short form once its digits are known: m (all digits, the point removed)
+/// and n2 digits after the point. False where scanNumber must decide: an integer beyond 32
+/// bits, a mantissa that double cannot hold exactly, a double quotient on a float rounding
+/// midpoint. Otherwise exact: m and 10^n2 (n2 <= 16) are exact doubles, the division rounds
+/// once, and narrowing a double that is not a float midpoint rounds as the real value would.
+/// (m >= 1 and n2 <= 16 keep the quotient far above the subnormal range.)
+[[gnu::always_inline]] inline bool finishShortNumber(std::uint64_t m, unsigned n2, bool real, bool neg,
+                                                     const char* end, ShortNumber& out) {
+    out.end = end;
     out.real = real;
     if (!real) {
+        const std::uint64_t limit = neg ? (std::uint64_t{1} << 31) : (std::uint64_t{1} << 31) - 1;
+        if (m > limit) return false;   // scanNumber reports the overflow
         out.i = static_cast<std::int32_t>(neg ? -static_cast<std::int64_t>(m) : static_cast<std::int64_t>(m));
         out.f = static_cast<float>(out.i);   // as scanNumber: -0 is the integer 0
         return true;
     }
+    if (m >= (std::uint64_t{1} << 53)) return false;
     const double d = static_cast<double>(m) / kPow10[n2];
     if ((std::bit_cast<std::uint64_t>(d) & 0x1FFFFFFFu) == 0x10000000u) return false;
     const float f = static_cast<float>(d);
     out.i = 0;
     out.f = neg ? -f : f;
     return true;
+}
+
+inline bool endsShortNumber(char c) { return (cls(c) & kWs) || c == ']' || c == '['; }
+
+/// The portable form of scanShortNumber: digits eight at a time in a 64-bit word; the
+/// fraction always reads two words, so its length costs no branch.
+[[gnu::always_inline]] inline bool scanShortNumberWords(const char* w, ShortNumber& out) {
+    const char* s = w;
+    const bool neg = *s == '-';
+    s += static_cast<int>(neg | (*s == '+'));
+    std::uint64_t m = 0;
+    unsigned n1 = appendDigits(s, m);
+    s += n1;
+    if (n1 == 8) {
+        const unsigned more = appendDigits(s, m);
+        if (more == 8) return false;
+        n1 += more;
+        s += more;
+    }
+    unsigned n2 = 0;
+    const bool real = *s == '.';
+    if (real) {
+        ++s;
+        n2 = appendDigits(s, m);
+        s += n2;
+        const unsigned more = appendDigits(s, m);
+        if (more == 8) return false;
+        n2 += more;
+        s += more;
+    }
+    const unsigned digits = n1 + n2;
+    if (digits == 0 || digits > 19 || !endsShortNumber(*s)) return false;
+    return finishShortNumber(m, n2, real, neg, s, out);
+}
+
+#if defined(__SSE2__)
+// For the last n bytes of a 16-byte load: 16 zero bytes, then 16 0xFF bytes; load at +n.
+alignas(16) constexpr unsigned char kTailMask[32] = {0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+                                                     0,    0,    0,    0,    0,    0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,
+                                                     0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
+
+/// The value of 16 digit values (0-9, most significant first) by pairwise multiply-adds.
+[[gnu::always_inline]] inline std::uint64_t sixteenDigits(__m128i d) {
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i by10 = _mm_setr_epi16(10, 1, 10, 1, 10, 1, 10, 1);
+    const __m128i pairs = _mm_packs_epi32(_mm_madd_epi16(_mm_unpacklo_epi8(d, zero), by10),
+                                          _mm_madd_epi16(_mm_unpackhi_epi8(d, zero), by10));
+    const __m128i quads = _mm_madd_epi16(pairs, _mm_setr_epi16(100, 1, 100, 1, 100, 1, 100, 1));
+    const __m128i octs = _mm_madd_epi16(_mm_packs_epi32(quads, quads),
+                                        _mm_setr_epi16(10000, 1, 10000, 1, 10000, 1, 10000, 1));
+    const auto high = static_cast<std::uint32_t>(_mm_cvtsi128_si32(octs));
+    const auto low = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_srli_si128(octs, 4)));
+    return std::uint64_t{high} * 100000000u + low;
+}
+
+/// A number whose extent is already known (the `length` bytes at p, up to the whitespace
+/// that follows): `[+-]?d*(.d*)?` with at least one digit, checked and converted from one
+/// 16-byte load that ends at its last byte. The digits before the point are shifted one
+/// byte over it, so a single multiply-add pass gives the mantissa. False for anything else
+/// and where finishShortNumber declines; the caller then scans the token normally.
+[[gnu::always_inline]] inline bool scanDelimitedNumber(const char* p, unsigned length, const char* windowStart,
+                                                       ShortNumber& out) {
+    if (length > 16 || p + length - 16 < windowStart) return false;
+    const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + length - 16));
+    const __m128i values = _mm_sub_epi8(bytes, _mm_set1_epi8('0'));
+    const unsigned digitBits = static_cast<unsigned>(
+        _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_min_epu8(values, _mm_set1_epi8(9)), values)));
+    const unsigned pointBits = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('.'))));
+    const bool neg = *p == '-';
+    const unsigned sign = static_cast<unsigned>(neg | (*p == '+'));
+    const unsigned bodyLength = length - sign;
+    const unsigned body = (0xFFFFu << (16 - bodyLength)) & 0xFFFFu;   // bit k: byte k of the load
+    const unsigned point = pointBits & body;
+    const unsigned digitPositions = body & ~point;
+    if ((point & (point - 1)) != 0 || (digitBits & body) != digitPositions || digitPositions == 0) return false;
+    __m128i digits = _mm_and_si128(values, _mm_loadu_si128(reinterpret_cast<const __m128i*>(kTailMask + bodyLength)));
+    unsigned fractionDigits = 0;
+    if (point != 0) {
+        fractionDigits = 15 - static_cast<unsigned>(std::countr_zero(point));
+        const __m128i fraction =
+            _mm_and_si128(digits, _mm_loadu_si128(reinterpret_cast<const __m128i*>(kTailMask + fractionDigits)));
+        const __m128i integer = _mm_andnot_si128(
+            _mm_loadu_si128(reinterpret_cast<const __m128i*>(kTailMask + fractionDigits + 1)), digits);
+        digits = _mm_or_si128(fraction, _mm_slli_si128(integer, 1));
+    }
+    return finishShortNumber(sixteenDigits(digits), fractionDigits, point != 0, neg, p + length, out);
+}
+#endif
+
+/// The common forms `[+-]?d+` and `[+-]?d*.d*` (at least one digit) followed by whitespace
+/// or a bracket, with at least 40 readable bytes at w and all bytes from `windowStart` to w
+/// readable. False for anything else (exponents, long or out-of-range numbers, glued tokens,
+/// malformed text) and where finishShortNumber declines: scanNumber decides those.
+///
+/// With SSE2 one 16-byte compare finds the digit runs, and a second load ending at the
+/// number's last byte right-aligns its digits for a multiply-add conversion: the value with
+/// the point read as a 0 digit is int * 10^(n2+1) + frac, so m = frac + (that - frac) / 10.
+[[gnu::always_inline]] inline bool scanShortNumber(const char* w, const char* windowStart, ShortNumber& out) {
+#if defined(__SSE2__)
+    const char* s = w;
+    const bool neg = *s == '-';
+    s += static_cast<int>(neg | (*s == '+'));
+    const __m128i zeroChar = _mm_set1_epi8('0');
+    const __m128i nine = _mm_set1_epi8(9);
+    const __m128i ahead = _mm_sub_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(s)), zeroChar);
+    const unsigned digitMask =
+        static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_min_epu8(ahead, nine), ahead)));
+    const unsigned nonDigits = ~digitMask;   // bits 16 and up are always set
+    const unsigned n1 = static_cast<unsigned>(std::countr_zero(nonDigits));
+    const bool real = s[n1] == '.';
+    unsigned n2 = 0, length = n1;
+    if (real) {
+        n2 = static_cast<unsigned>(std::countr_zero(nonDigits >> (n1 + 1)));
+        length = n1 + 1 + n2;
+    }
+    if (length > 16 || s + length - 16 < windowStart) return scanShortNumberWords(w, out);
+    if (n1 + n2 == 0 || !endsShortNumber(s[length])) return false;
+    const __m128i tail = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + length - 16));
+    __m128i digits = _mm_and_si128(_mm_sub_epi8(tail, zeroChar),
+                                   _mm_loadu_si128(reinterpret_cast<const __m128i*>(kTailMask + length)));
+    if (!real) return finishShortNumber(sixteenDigits(digits), 0, false, neg, s + length, out);
+    digits = _mm_andnot_si128(_mm_cmpeq_epi8(tail, _mm_set1_epi8('.')), digits);
+    const std::uint64_t withPoint = sixteenDigits(digits);
+    const std::uint64_t frac = sixteenDigits(
+        _mm_and_si128(digits, _mm_loadu_si128(reinterpret_cast<const __m128i*>(kTailMask + n2))));
+    return finishShortNumber(frac + (withPoint - frac) / 10, n2, true, neg, s + length, out);
+#else
+    (void)windowStart;
+    return scanShortNumberWords(w, out);
+#endif
 }
 
 /// Skips whitespace from w, counting line breaks into l / ls (offset = base + (w - data)).
@@ -436,9 +572,9 @@ inline bool skipSpace(const char*& w, const char* end, std::uint32_t& l, std::ui
 }  // namespace
 
 Lexer::Scan Lexer::scanNumber(const char* p, const char* end, Token& t) {
-    if (end - p >= 32) {
+    if (end - p >= 40) {
         ShortNumber sn;
-        if (scanShortNumber(p, sn)) {
+        if (scanShortNumber(p, m_data, sn)) {
             t.kind = sn.real ? TokenKind::Real : TokenKind::Integer;
             t.i = sn.i;
             t.f = sn.f;
@@ -540,18 +676,51 @@ Lexer::Scan Lexer::scanNumber(const char* p, const char* end, Token& t) {
     return Scan::Done;
 }
 
+#if defined(__SSE2__)
+namespace {
+
+/// Bit masks over the 64 bytes at p: RIB whitespace (§1.1: space, tab, LF, VT, FF, CR),
+/// LF, and CR.
+struct BlockMasks {
+    std::uint64_t space, lf, cr;
+};
+[[gnu::always_inline]] inline BlockMasks blockMasks(const char* p) {
+    BlockMasks m{0, 0, 0};
+    const __m128i blank = _mm_set1_epi8(' '), tab = _mm_set1_epi8('\t'), four = _mm_set1_epi8(4);
+    const __m128i lf = _mm_set1_epi8('\n'), cr = _mm_set1_epi8('\r');
+    for (int k = 0; k < 4; ++k) {
+        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * k));
+        const __m128i controls = _mm_sub_epi8(b, tab);   // tab..CR become 0..4
+        const __m128i isSpace = _mm_or_si128(_mm_cmpeq_epi8(b, blank),
+                                             _mm_cmpeq_epi8(_mm_min_epu8(controls, four), controls));
+        const int shift = 16 * k;
+        m.space |= std::uint64_t{static_cast<std::uint16_t>(_mm_movemask_epi8(isSpace))} << shift;
+        m.lf |= std::uint64_t{static_cast<std::uint16_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(b, lf)))} << shift;
+        m.cr |= std::uint64_t{static_cast<std::uint16_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(b, cr)))} << shift;
+    }
+    return m;
+}
+
+}  // namespace
+#endif
+
 // ---------------------------------------------------------------------------------------
 // Number runs inside brackets: the hot loop of every mesh.
 //
-// The common forms `-?digits` and `-?digits.digits` (each part under 8 digits) followed by
-// whitespace or `]` are recognised with one 8-byte word per part and converted here; the
-// rest (exponents, long mantissas, glued tokens, malformed numbers) goes through
-// scanNumber. The short form gives exactly scanNumber's result: an integer below 10^7 is
-// exact, and a real m / 10^k (m < 10^14 < 2^53, k <= 7) is one correctly rounded double
-// division, narrowed to float unless the double is a float rounding midpoint (then
-// scanNumber's fast_float path decides). At least 32 bytes of window must remain, so the
-// word loads need no bounds checks; near the end of the window next() takes over.
-
+// Plain decimals (scanShortNumber's forms) followed by whitespace or `]` are converted
+// here, a word of digits at a time; the rest (exponents, long mantissas, glued tokens,
+// malformed numbers) goes through scanNumber. The short form gives exactly scanNumber's
+// result: an integer is exact, and a real m / 10^k (m < 2^53, k <= 16) is one correctly
+// rounded double division, narrowed to float unless the double is a float rounding
+// midpoint or below the normal range (then scanNumber's fast_float path decides). At least
+// 40 bytes of window must remain, so the word loads need no bounds checks; near the end of
+// the window next() takes over.
+//
+// With SSE2 the run goes 64 bytes at a time: one pass of vector compares marks the
+// whitespace of the block, so where each number starts is known before any is converted
+// and the conversions do not wait for each other (a number's end no longer feeds the next
+// number's load). A token of the block that is not a plain decimal (a bracket, an exponent,
+// a long or glued token) leaves it to the number-at-a-time loop below.
 
 Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive) {
     NumberRun run;
@@ -565,15 +734,72 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
         floats.resize(nf + kChunk);
         if (intsActive) ints.resize(ni + kChunk);
     };
-    grow();
+    // No capacity until the first number: a run that stops at once (the usual case between
+    // the binary tokens of an array) costs no allocation or memset.
     float* fout = floats.data() + nf;
-    float* flimit = floats.data() + floats.size();
+    float* flimit = fout;
     std::int32_t* iout = intsActive ? ints.data() + ni : nullptr;
     bool takeInts = intsActive;
     std::uint32_t line = m_line;
     std::uint64_t lineStart = m_lineStart;
     Token t;
     for (;;) {
+#if defined(__SSE2__)
+        if (end - q >= 64 + 48 && static_cast<unsigned char>(*q) < 0200) {
+            if (flimit - fout < 32) {   // a block holds at most 32 numbers
+                nf = static_cast<std::size_t>(fout - floats.data());
+                if (intsActive) ni = static_cast<std::size_t>(iout - ints.data());
+                grow();
+                fout = floats.data() + nf;
+                flimit = floats.data() + floats.size();
+                if (intsActive) iout = ints.data() + ni;
+            }
+            const BlockMasks mask = blockMasks(q);
+            // q is always a token boundary: byte 0 starts a token unless it is whitespace.
+            std::uint64_t starts = ~mask.space & ((mask.space << 1) | 1u);
+            const char* consumed = q;
+            bool leave = false;
+            while (starts) {
+                const unsigned i = static_cast<unsigned>(std::countr_zero(starts));
+                const std::uint64_t after = mask.space >> i;
+                if (after == 0) break;   // the token runs past the block: the next block takes it
+                const char* p = q + i;
+                ShortNumber sn;
+                if (!scanDelimitedNumber(p, static_cast<unsigned>(std::countr_zero(after)), m_data, sn)) {
+                    leave = true;
+                    break;
+                }
+                *fout++ = sn.f;
+                if (sn.real) {
+                    takeInts = false;
+                    run.real = true;
+                } else if (takeInts) {
+                    *iout++ = sn.i;
+                }
+                ++run.count;
+                consumed = sn.end;
+                starts &= starts - 1;
+            }
+            const bool progressed = consumed != q;
+            if (progressed) {
+                // Line breaks in the whitespace taken: LFs, and CRs not followed by an LF.
+                const unsigned n = static_cast<unsigned>(consumed - q);   // 1..64
+                const std::uint64_t taken = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+                const std::uint64_t crlf = (mask.lf >> 1) | (std::uint64_t{q[64] == '\n'} << 63);
+                const std::uint64_t breaks = (mask.lf | (mask.cr & ~crlf)) & taken;
+                if (breaks) {
+                    line += static_cast<std::uint32_t>(std::popcount(breaks));
+                    lineStart = m_base + static_cast<std::uint64_t>(q - m_data) + 64 -
+                                static_cast<std::uint64_t>(std::countl_zero(breaks));
+                }
+                q = consumed;
+            }
+            // Numbers taken and nothing unusual: the next block starts after the last one.
+            // Otherwise (no number taken, or a token the block cannot take) the loop below
+            // takes one step.
+            if (!leave && progressed) continue;
+        }
+#endif
         // whitespace, with line counting (committed only with the number that follows)
         const char* w = q;
         std::uint32_t l = line;
@@ -584,7 +810,9 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
         } else {
             stop = !skipSpace(w, end, l, ls, m_data, m_base);
         }
-        if (stop || end - w < 32 || !(cls(*w) & kNumStart)) break;
+        if (stop || end - w < 40) break;
+        const unsigned char lead = static_cast<unsigned char>(*w);
+        if (!(cls(*w) & kNumStart) && !isBinaryNumber(lead)) break;
         if (fout == flimit) {
             nf = static_cast<std::size_t>(fout - floats.data());
             if (intsActive) ni = static_cast<std::size_t>(iout - ints.data());
@@ -593,8 +821,56 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
             flimit = floats.data() + floats.size();
             if (intsActive) iout = ints.data() + ni;
         }
+        if (lead >= 0200) {
+            // Binary integers (0200-0203), fixed point (0204-0217) and floats (0244), decoded
+            // exactly as scanBinary does, in a loop of their own: binary arrays have no
+            // whitespace. At least 8 bytes remain for each, so no operand is cut.
+            const char* b = w;
+            while (end - b >= 8 && fout != flimit) {
+                const unsigned code = static_cast<unsigned char>(*b);
+                std::uint32_t word;
+                std::memcpy(&word, b + 1, 4);
+                word = __builtin_bswap32(word);
+                if (code == 0244) {
+                    *fout++ = std::bit_cast<float>(word);
+                    b += 5;
+                    takeInts = false;
+                    run.real = true;
+                    run.binaryReal = true;
+                } else if (code >= 0200 && code <= 0217) {
+                    const unsigned width = (code & 3u) + 1, fraction = (code - 0200) >> 2;
+                    const std::uint64_t raw = word >> (8 * (4 - width));
+                    std::int64_t v = static_cast<std::int64_t>(raw);
+                    if (raw & (std::uint64_t{1} << (8 * width - 1))) {
+                        // Negative when signed; the unsigned reading of a 4-byte integer may
+                        // not fit 32 bits, which next() reports.
+                        if (!m_options.unsignedBinaryIntegers) v -= std::int64_t{1} << (8 * width);
+                        else if (fraction == 0 && width == 4) break;
+                    }
+                    b += 1 + width;
+                    if (fraction == 0) {
+                        *fout++ = static_cast<float>(v);
+                        if (takeInts) *iout++ = static_cast<std::int32_t>(v);
+                    } else {
+                        *fout++ = static_cast<float>(static_cast<double>(v) /
+                                                     static_cast<double>(std::uint64_t{1} << (8 * fraction)));
+                        takeInts = false;
+                        run.real = true;
+                        run.binaryReal = true;
+                    }
+                } else {
+                    break;
+                }
+                ++run.count;
+            }
+            if (b == w) break;   // the number next() must report (e.g. an unsigned 0203 beyond 32 bits)
+            q = b;
+            line = l;
+            lineStart = ls;
+            continue;
+        }
         ShortNumber sn;
-        if (scanShortNumber(w, sn)) {
+        if (scanShortNumber(w, m_data, sn)) {
             *fout++ = sn.f;
             if (sn.real) {
                 takeInts = false;

@@ -87,13 +87,14 @@ public:
     const Token& next();
 
     /// Fast path for the inside of `[` ... `]`: scans the plain ASCII numbers that follow,
-    /// separated by whitespace, appending each value to `floats` and, while `intsActive` and
+    /// separated by whitespace, and binary integers, fixed-point numbers and floats, appending each value to `floats` and, while `intsActive` and
     /// no real was seen, to `ints`. Stops before anything else (`]`, a string, a comment, a
     /// binary byte, a malformed or out-of-range number, the end of the window), which the
     /// next call to next() then returns. Cheaper than one next() per number.
     struct NumberRun {
         std::uint32_t count = 0;   ///< numbers appended
         bool real = false;         ///< one of them was real (ints stopped there)
+        bool binaryReal = false;   ///< one of them was a binary fixed-point or float token
     };
     NumberRun numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive);
 
