@@ -471,9 +471,9 @@ alignas(16) constexpr unsigned char kTailMask[32] = {0,    0,    0,    0,    0, 
 /// 16-byte load that ends at its last byte. The digits before the point are shifted one
 /// byte over it, so a single multiply-add pass gives the mantissa. False for anything else
 /// and where finishShortNumber declines; the caller then scans the token normally.
-[[gnu::always_inline]] inline bool scanDelimitedNumber(const char* p, unsigned length, const char* windowStart,
-                                                       ShortNumber& out) {
-    if (length > 16 || p + length - 16 < windowStart) return false;
+/// The 15 bytes before p must be readable.
+[[gnu::always_inline]] inline bool scanDelimitedNumber(const char* p, unsigned length, ShortNumber& out) {
+    if (length > 16) return false;
     const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + length - 16));
     const __m128i values = _mm_sub_epi8(bytes, _mm_set1_epi8('0'));
     const unsigned digitBits = static_cast<unsigned>(
@@ -745,7 +745,7 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
     Token t;
     for (;;) {
 #if defined(__SSE2__)
-        if (end - q >= 64 + 48 && static_cast<unsigned char>(*q) < 0200) {
+        if (end - q >= 64 + 48 && q - m_data >= 16 && static_cast<unsigned char>(*q) < 0200) {
             if (flimit - fout < 32) {   // a block holds at most 32 numbers
                 nf = static_cast<std::size_t>(fout - floats.data());
                 if (intsActive) ni = static_cast<std::size_t>(iout - ints.data());
@@ -765,7 +765,7 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
                 if (after == 0) break;   // the token runs past the block: the next block takes it
                 const char* p = q + i;
                 ShortNumber sn;
-                if (!scanDelimitedNumber(p, static_cast<unsigned>(std::countr_zero(after)), m_data, sn)) {
+                if (!scanDelimitedNumber(p, static_cast<unsigned>(std::countr_zero(after)), sn)) {
                     leave = true;
                     break;
                 }
