@@ -140,8 +140,17 @@ std::string_view Lexer::stringValue(const Token& t) const {
 
 void Lexer::floatArray(const Token& t, float* out) const {
     const char* p = m_data + (t.valueBegin - m_base);
-    // A word load and a byte swap per element (the compiler vectorises this loop).
-    for (std::uint32_t k = 0; k < t.valueSize; ++k) {
+    std::uint32_t k = 0;
+#if defined(__SSE2__)
+    // Four big-endian floats at a time: swap the bytes of each 16-bit half, then the halves.
+    for (; k + 4 <= t.valueSize; k += 4) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 4 * std::size_t{k}));
+        const __m128i halves = _mm_or_si128(_mm_srli_epi16(v, 8), _mm_slli_epi16(v, 8));
+        const __m128i swapped = _mm_shufflehi_epi16(_mm_shufflelo_epi16(halves, 0xB1), 0xB1);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + k), swapped);
+    }
+#endif
+    for (; k < t.valueSize; ++k) {
         std::uint32_t word;
         std::memcpy(&word, p + 4 * std::size_t{k}, 4);
         out[k] = std::bit_cast<float>(__builtin_bswap32(word));
