@@ -93,7 +93,7 @@ TEST_CASE("a moving window gives the same tokens as the whole buffer", "[streami
     const std::string sample =
         "##RenderMan RIB\r\nversion 3.04\nSurface \"pla\\\nstic\" \"Kd\" [.5]\r"
         "Sphere 1 -1 1 360 # comment\nColor[1 0 0]1e5 -7 \"a\"\"b\"Sides 1Sides 2\n" +
-        std::string("\314\001\225Color\246\001\310\003\000\000\000\000\077\200\000\000\100\000\000\000", 27) +
+        std::string("\314\001\225Color\246\001\310\003\000\000\000\000\077\200\000\000\100\000\000\000", 24) +
         std::string("\315\000\224name\317\000\212\003\007\256", 13) + "\"unterminated";
     SourceManager sm;
     FileId id = sm.addMemory("s.rib", sample);
