@@ -11,3 +11,8 @@ librib_add_library(rib_write EXPORT_NAME write
     src/split.cpp
   PUBLIC_DEPS librib::core librib::reader
   PRIVATE_DEPS ZLIB::ZLIB)
+# libfmt (Debian libfmt-dev) for its Dragonbox float printer, header-only (number_text.cpp
+# defines FMT_HEADER_ONLY): nothing to link and nothing in librib's exported interface.
+find_package(fmt 9 CONFIG REQUIRED)
+target_include_directories(rib_write SYSTEM PRIVATE
+  $<TARGET_PROPERTY:fmt::fmt-header-only,INTERFACE_INCLUDE_DIRECTORIES>)

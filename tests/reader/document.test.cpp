@@ -5,6 +5,8 @@
 #include <bit>
 #include <charconv>
 #include <cstdint>
+#include <string>
+#include <type_traits>
 
 #include "reader_helpers.hpp"
 #include "rib/document.hpp"
@@ -122,4 +124,165 @@ TEST_CASE("document: syntax errors are reported and bytes kept", "[document]") {
     CHECK(doc.d.hasErrors);
     CHECK(doc.texts() == V{"Sides", "1", "1e+", "Color", "[", "1", "0", "0", "WorldBegin", "]"});
     CHECK(doc.d.tokens[2].kind == SyntaxKind::Invalid);
+}
+
+namespace {
+
+/// Items as "R<id>|P<paramsBegin>|L<first>-<last>|N<newlines>|tok|tok..." (requests) or
+/// "T|L..|N..|tok" (lone tokens), with every token as "kind:text/newlines".
+using Items = std::vector<std::string>;
+
+/// Concatenates by appending (`"a" + std::string` trips a false -Wrestrict in g++ 12 -O3).
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+    std::string s;
+    auto add = [&s](const auto& p) {
+        if constexpr (std::is_arithmetic_v<std::decay_t<decltype(p)>>) s += std::to_string(p);
+        else s += p;
+    };
+    (add(parts), ...);
+    return s;
+}
+
+std::string tokenText(SyntaxKind k, std::string_view text, std::uint32_t nl) {
+    return cat(toString(k), ":", text, "/", nl);
+}
+
+struct Streamed {
+    Items items;
+    std::vector<std::string> diags;
+    bool errors = false;
+    std::uint32_t trailing = 0;
+};
+
+Streamed readItems(const std::string& bytes) {
+    SourceManager sm;
+    CollectingSink sink;
+    DiagnosticEngine de(sink, sm);
+    FileId id = sm.addMemory("d.rib", bytes);
+    DocumentReader reader(sm, id, de);
+    Streamed s;
+    while (const DocumentItem* it = reader.next()) {
+        std::string line = it->request ? cat("R", it->id ? requestInfo(*it->id).name : "?", "|P", it->paramsBegin)
+                                       : std::string("T");
+        line += cat("|L", it->firstLine, "-", it->lastLine, "|N", it->newlinesBefore, "|B", it->begin, "-", it->end);
+        for (const ItemToken& t : it->tokens) {
+            line += '|';
+            line += tokenText(t.kind, it->text(t), t.newlinesBefore);
+        }
+        s.items.push_back(line);
+    }
+    CHECK(reader.atEnd());
+    s.errors = reader.hasErrors();
+    s.trailing = reader.trailingNewlines();
+    for (const auto& d : sink.diagnostics)
+        s.diags.push_back(cat(diagInfo(d.code).id, "@", d.range.begin));
+    return s;
+}
+
+/// The same items from the whole Document (float arrays as `[` elements `]`).
+Streamed documentItems(const std::string& bytes) {
+    Doc doc(bytes);
+    Streamed s;
+    const auto& toks = doc.d.tokens;
+    auto add = [&](std::string& line, const SyntaxToken& t, std::uint32_t& count) {
+        if (t.kind != SyntaxKind::FloatArray) {
+            line += '|';
+            line += tokenText(t.kind, t.text, t.newlinesBefore);
+            ++count;
+            return;
+        }
+        std::string_view body = t.text.substr(1, t.text.size() - 2);
+        line += '|';
+        line += tokenText(SyntaxKind::ArrayBegin, "[", t.newlinesBefore);
+        ++count;
+        while (!body.empty()) {
+            const std::size_t sp = body.find(' ');
+            line += '|';
+            line += tokenText(SyntaxKind::Real, body.substr(0, sp), 0);
+            ++count;
+            body = sp == std::string_view::npos ? std::string_view() : body.substr(sp + 1);
+        }
+        line += '|';
+        line += tokenText(SyntaxKind::ArrayEnd, "]", 0);
+        ++count;
+    };
+    std::size_t r = 0;
+    for (std::uint32_t t = 0; t < toks.size();) {
+        std::string line, body;
+        std::uint32_t first = t, end = t + 1, count = 0, params = 0;
+        if (r < doc.d.requests.size() && doc.d.requests[r].firstToken == t) {
+            const SyntaxRequest& q = doc.d.requests[r++];
+            end = q.endToken;
+            for (std::uint32_t k = first; k < end; ++k) {
+                if (k == q.paramsBegin) params = count;
+                add(body, toks[k], count);
+            }
+            if (q.paramsBegin >= end) params = count;
+            line = cat("R", q.id ? requestInfo(*q.id).name : "?", "|P", params);
+        } else {
+            add(body, toks[t], count);
+            line.push_back('T');
+        }
+        line += cat("|L", toks[first].range.line, "-", toks[end - 1].range.line, "|N", toks[first].newlinesBefore, "|B",
+                    toks[first].range.begin, "-", toks[end - 1].range.end);
+        s.items.push_back(line + body);
+        t = end;
+    }
+    s.errors = doc.d.hasErrors;
+    s.trailing = doc.d.trailingNewlines;
+    for (const auto& d : doc.sink.diagnostics)
+        s.diags.push_back(cat(diagInfo(d.code).id, "@", d.range.begin));
+    return s;
+}
+
+void sameAsDocument(const std::string& bytes) {
+    const Streamed a = readItems(bytes), b = documentItems(bytes);
+    CHECK(a.items == b.items);
+    CHECK(a.diags == b.diags);
+    CHECK(a.errors == b.errors);
+    CHECK(a.trailing == b.trailing);
+}
+
+}  // namespace
+
+TEST_CASE("document reader: items, tokens and diagnostics match the whole document", "[document][stream]") {
+    sameAsDocument("");
+    sameAsDocument("# only a comment\n\n");
+    sameAsDocument("##RenderMan RIB\nversion 3.04\n\n# lights\nLightSource \"spot\" 1 \"from\" [0 0 -1]\n"
+                   "Surface \"plastic\" # trailing\n  \"Kd\" .5 # after\n# between\n\nSides 2\n# tail\n\n\n");
+    sameAsDocument("Sides 1\n1e+ Color [1 0 0\nWorldBegin ]\n");      // errors
+    sameAsDocument("1 2 # stray\nSides 1\nFoo 3 \"a\"\nSidez 2\n");      // stray tokens, unknown names
+    sameAsDocument("ColorSamples [1 0 0 0 1 0] [1 0 0 0 1 0]\nColor 1 0\nColor [1 0]\n");
+    sameAsDocument("Transform [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1] # m\nBasis \"bezier\" 3 \"bspline\" 1\n");
+    auto b = [](std::initializer_list<int> bytes) {
+        std::string out;
+        for (int x : bytes) out += static_cast<char>(x);
+        return out;
+    };
+    sameAsDocument(b({0314, 0000, 0226, 'S', 'p', 'h', 'e', 'r', 'e', 0246, 0000, 0244, 0077, 0200, 0000, 0000,
+                      0200, 0377, 0310, 0002, 0000, 0000, 0000, 0000, 0077, 0300, 0000, 0000, 0222, 'K', 'd'}) +
+                   "\n# c\nSides 1\n" + b({0246, 0000, 0310, 0000}));
+}
+
+TEST_CASE("document reader: runs of numbers taken at once keep every token, line and break", "[document][stream]") {
+    std::string many;
+    for (int k = 0; k < 60; ++k) many += std::to_string(k * 7) + (k % 3 ? ".5 " : " ");
+    auto b = [](std::initializer_list<int> bytes) {
+        std::string out;
+        for (int x : bytes) out += static_cast<char>(x);
+        return out;
+    };
+    // Plain runs, line breaks (LF, CR, CRLF) and comments inside, a run up to the end.
+    sameAsDocument("Polygon \"P\" [" + many + "\n" + many + "]\nSides 1\n");
+    sameAsDocument("Polygon \"P\" [" + many + "\r" + many + "\r\n  # inside\n" + many + "]\r\n# after\r\nSides 2");
+    sameAsDocument("Polygon \"P\" [\n\n" + many + "\n\n]\n\n# c\n");
+    // Numbers the fast path leaves to next(): out of range, malformed, over-long.
+    sameAsDocument("Polygon \"P\" [" + many + "1e50 " + many + "99999999999999999999 " + many + "1.2.3 " + many + "]\n");
+    // A binary number after ASCII ones, and ASCII numbers glued to other bytes.
+    sameAsDocument("Polygon \"P\" [" + many + b({0200, 0005}) + " " + many + "]\n");
+    sameAsDocument("Polygon \"P\" [" + many + "12]\"st\" [" + many + "\"s\" 3]\n");
+    sameAsDocument("Polygon \"P\" [" + many + "12abc " + many + "]\n");
+    // The end of input inside a run (unclosed array: an error, still every token).
+    sameAsDocument("Polygon \"P\" [" + many + many);
 }

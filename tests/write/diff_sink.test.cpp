@@ -68,8 +68,12 @@ TEST_CASE("unified diff: insertions, deletions, separate hunks, missing final ne
 TEST_CASE("unified diff beyond the edit limit is still a correct diff", "[write][diff]") {
     std::string a, b;
     for (int i = 0; i < 50; ++i) {
-        a += "a" + std::to_string(i) + "\n";
-        b += "b" + std::to_string(i) + "\n";
+        a += 'a';
+        a += std::to_string(i);
+        a += '\n';
+        b += 'b';
+        b += std::to_string(i);
+        b += '\n';
     }
     std::string d = unifiedDiff(a, b, "x", "y", DiffOptions{3, 10});
     CHECK(d.rfind("--- x\n+++ y\n@@ -1,50 +1,50 @@\n-a0\n", 0) == 0);

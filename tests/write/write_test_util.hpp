@@ -10,6 +10,7 @@
 #include "rib/document.hpp"
 #include "rib/parser.hpp"
 #include "rib/source.hpp"
+#include "rib/write/byte_sink.hpp"
 #include "rib/write/format.hpp"
 #include "rib/write/writer.hpp"
 
@@ -58,9 +59,27 @@ inline std::string convert(std::string_view bytes, bool binary, std::size_t* err
     return out;
 }
 
-/// ribfmt on in-memory bytes; `hasErrors` tells whether the document had syntax errors.
+/// ribfmt on in-memory bytes (streamed, as ribfmt does); `hasErrors` tells whether the
+/// document had syntax errors.
 inline std::string format(std::string_view bytes, const FormatStyle& style, bool* hasErrors = nullptr,
                           std::span<const LineRange> lines = {}) {
+    SourceManager sm;
+    CollectingSink sink;
+    DiagnosticEngine diags(sink, sm);
+    FileId id = sm.addMemory("mem.rib", std::string(bytes));
+    DocumentReader reader(sm, id, diags);
+    std::string out;
+    StringSink os(out);
+    FormatRun run;
+    run.lines = lines;
+    FormatResult r = formatStream(reader, &os, style, run);
+    if (hasErrors) *hasErrors = r.hasErrors;
+    return out;
+}
+
+/// The same through the whole Document (parseDocument + formatDocument).
+inline std::string formatWhole(std::string_view bytes, const FormatStyle& style, bool* hasErrors = nullptr,
+                               std::span<const LineRange> lines = {}) {
     SourceManager sm;
     CollectingSink sink;
     DiagnosticEngine diags(sink, sm);

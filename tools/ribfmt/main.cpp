@@ -2,9 +2,14 @@
 // ribfmt: formats RIB files in the canonical style, like clang-format / ruff format.
 // GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string helpers.
 #pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -98,6 +103,153 @@ bool loadConfig(const fs::path& path, rib::FormatStyle& style, std::string& erro
     }
     return true;
 }
+
+/// Standard output for one file's result, written only if the file formats without syntax
+/// errors (which may be found at its very end). A regular file gets the bytes as they come
+/// and is cut back to where it was on discard(); a pipe or terminal gets them at commit(),
+/// held in memory up to 8 MiB and in an unlinked temporary file beyond that.
+class HeldStdout final : public rib::ByteSink {
+public:
+    HeldStdout() {
+        struct stat st {}, null {};
+        if (::fstat(1, &st) == 0 && S_ISCHR(st.st_mode) && ::stat("/dev/null", &null) == 0 &&
+            st.st_rdev == null.st_rdev) {
+            m_discarding = true;   // nothing to take back, nothing worth holding
+            return;
+        }
+        if (::fstat(1, &st) == 0 && S_ISREG(st.st_mode)) {
+            const int fl = ::fcntl(1, F_GETFL);
+            const off_t at = (fl >= 0 && (fl & O_APPEND)) ? st.st_size : ::lseek(1, 0, SEEK_CUR);
+            if (at >= 0) {
+                m_direct = true;
+                m_start = at;
+            }
+        }
+    }
+    ~HeldStdout() override {
+        if (m_spill) std::fclose(m_spill);
+    }
+    HeldStdout(const HeldStdout&) = delete;
+    HeldStdout& operator=(const HeldStdout&) = delete;
+
+    bool write(std::string_view bytes) override {
+        if (!ok()) return false;
+        if (m_discarding) return true;
+        if (m_direct) return m_out.write(bytes) || fail(m_out.error());
+        if (!m_spill && m_held.size() + bytes.size() <= kHoldInMemory) {
+            m_held.append(bytes);
+            return true;
+        }
+        if (!m_spill) {
+            m_spill = openSpill();
+            if (!m_spill) return fail(std::string("cannot create a temporary file: ") + std::strerror(errno));
+            if (!spillWrite(m_held)) return false;
+            m_held.clear();
+            m_held.shrink_to_fit();
+        }
+        return spillWrite(bytes);
+    }
+    bool close() override { return ok(); }
+    /// Writes what is held to standard output.
+    bool commit() {
+        if (!ok() || m_direct || m_discarding) return ok();
+        if (!m_spill) return m_out.write(m_held) || fail(m_out.error());
+        if (std::fflush(m_spill) != 0 || std::fseek(m_spill, 0, SEEK_SET) != 0)
+            return fail(std::string("cannot read back the temporary file: ") + std::strerror(errno));
+        std::string buf(std::size_t{1} << 20, '\0');
+        for (;;) {
+            const std::size_t n = std::fread(buf.data(), 1, buf.size(), m_spill);
+            if (n > 0 && !m_out.write(std::string_view(buf.data(), n))) return fail(m_out.error());
+            if (n < buf.size()) break;
+        }
+        if (std::ferror(m_spill)) return fail("cannot read back the temporary file");
+        return true;
+    }
+    /// Drops what was written for this file.
+    void discard() {
+        if (m_direct) {
+            if (::ftruncate(1, m_start) != 0 || ::lseek(1, m_start, SEEK_SET) < 0)
+                fail(std::string("cannot remove partial output: ") + std::strerror(errno));
+        }
+        m_held.clear();
+    }
+
+private:
+    static constexpr std::size_t kHoldInMemory = std::size_t{8} << 20;
+    /// An unlinked temporary file in $TMPDIR (else /tmp).
+    static std::FILE* openSpill() {
+        const char* dir = std::getenv("TMPDIR");
+        std::string path = std::string(dir && *dir ? dir : "/tmp") + "/ribfmt-XXXXXX";
+        const int fd = ::mkstemp(path.data());
+        if (fd < 0) return nullptr;
+        ::unlink(path.c_str());
+        std::FILE* f = ::fdopen(fd, "w+b");
+        if (!f) ::close(fd);
+        return f;
+    }
+    bool fail(const std::string& why) {
+        if (m_error.empty()) m_error = why;
+        return false;
+    }
+    bool spillWrite(std::string_view bytes) {
+        if (std::fwrite(bytes.data(), 1, bytes.size(), m_spill) != bytes.size())
+            return fail(std::string("cannot write a temporary file: ") + std::strerror(errno));
+        return true;
+    }
+    rib::FdSink m_out{1, "standard output"};
+    bool m_discarding = false;
+    bool m_direct = false;
+    off_t m_start = 0;
+    std::string m_held;
+    std::FILE* m_spill = nullptr;
+};
+
+/// -i: compares the formatted bytes with the original as they come and only creates the
+/// temporary file (next to the target) at the first difference, writing the identical prefix
+/// from the original first. An unchanged file is never touched.
+class RewriteSink final : public rib::ByteSink {
+public:
+    RewriteSink(std::string target, std::string_view original) : m_target(std::move(target)), m_orig(original) {}
+    bool write(std::string_view bytes) override {
+        if (!ok()) return false;
+        if (!m_file) {
+            const std::size_t n = std::min(bytes.size(), m_orig.size() - std::min(m_orig.size(), m_same));
+            if (n == bytes.size() && std::memcmp(bytes.data(), m_orig.data() + m_same, n) == 0) {
+                m_same += n;
+                return true;
+            }
+            if (!start()) return false;
+        }
+        return m_file->write(bytes) || fail(m_file->error());
+    }
+    /// Whether the output differs from the original (so far).
+    bool changed() const { return m_file != nullptr || m_same != m_orig.size(); }
+    bool close() override {
+        if (!ok()) return false;
+        if (!m_file && m_same == m_orig.size()) return true;   // unchanged
+        if (!m_file && !start()) return false;   // the output is a prefix of the original
+        return m_file->close() || fail(m_file->error());
+    }
+    void abandon() {
+        if (m_file) m_file->abandon();
+    }
+
+private:
+    bool start() {
+        m_file = std::make_unique<rib::AtomicFileSink>(m_target);
+        if (!m_file->ok()) return fail(m_file->error());
+        if (m_same && !m_file->write(m_orig.substr(0, m_same))) return fail(m_file->error());
+        return true;
+    }
+    bool fail(const std::string& why) {
+        if (m_error.empty()) m_error = why;
+        return false;
+    }
+    std::string m_target;
+    std::string_view m_orig;
+    std::size_t m_same = 0;
+    std::unique_ptr<rib::AtomicFileSink> m_file;
+};
 
 bool parseLines(const std::string& spec, rib::LineRange& out) {
     auto colon = spec.find(':');
@@ -215,14 +367,6 @@ int main(int argc, char** argv) {
             }
             id = *opened;
         }
-        std::string readError;
-        std::optional<std::string_view> source = sources.contents(id, &readError);
-        if (!source) {
-            std::cerr << "ribfmt: error: cannot read " << display << ": " << readError << "\n";
-            status = kExitUsage;
-            continue;
-        }
-
         rib::FormatStyle style;
         if (fixedStyle) {
             style = *fixedStyle;
@@ -249,45 +393,94 @@ int main(int argc, char** argv) {
         if (ov.normalize) style.normaliseNumbers = true;
         if (ov.noGroup) style.groupArrays = false;
 
-        rib::Document doc = rib::parseDocument(sources, id, diags);
-        if (doc.hasErrors) {
-            std::cerr << "ribfmt: " << display << ": not formatted: the file has syntax errors\n";
+        // --diff and -i need the original whole (the diff, the identical prefix); the other
+        // modes stream it (memory bounded by the largest request, whatever the file size).
+        std::optional<std::string_view> source;
+        if (diff || inPlace) {
+            std::string readError;
+            source = sources.contents(id, &readError);
+            if (!source) {
+                std::cerr << "ribfmt: error: cannot read " << display << ": " << readError << "\n";
+                status = kExitUsage;
+                continue;
+            }
+        }
+        if (inPlace && sources.compression(id) == rib::Compression::Gzip) {
+            std::cerr << "ribfmt: error: " << display
+                      << ": binary or gzip file not rewritten in place (ribfmt writes ASCII; use ribconv)\n";
             status = kExitUsage;
             continue;
         }
-        std::string formatted = rib::formatDocument(doc, style, lines, *source);
-        const bool changed = formatted != *source;
-        if (check || diff) {
-            if (!changed) continue;
-            if (diff) {
-                std::string d = rib::unifiedDiff(*source, formatted, display, display);
-                out.write(d);
-            } else {
-                out.write(display + "\n");
+        rib::DocumentReader reader(sources, id, diags);
+        rib::FormatRun run;
+        run.lines = lines;
+        auto syntaxErrors = [&]() {
+            std::cerr << "ribfmt: " << display << ": not formatted: the input has errors (see the diagnostics above)\n";
+            status = kExitUsage;
+        };
+        if (check) {
+            run.compare = run.stopAtChange = true;
+            rib::FormatResult r = rib::formatStream(reader, nullptr, style, run);
+            if (r.hasErrors) {
+                syntaxErrors();
+                continue;
+            }
+            if (!r.changed) continue;
+            if (!out.write(display + "\n")) {
+                std::cerr << "ribfmt: error: " << out.error() << "\n";
+                return kExitUsage;
+            }
+            if (status == kExitOk) status = kExitFindings;
+            continue;
+        }
+        if (diff) {
+            std::string formatted;
+            rib::StringSink sink(formatted);
+            rib::FormatResult r = rib::formatStream(reader, &sink, style, run);
+            if (r.hasErrors) {
+                syntaxErrors();
+                continue;
+            }
+            if (formatted == *source) continue;
+            if (!out.write(rib::unifiedDiff(*source, formatted, display, display))) {
+                std::cerr << "ribfmt: error: " << out.error() << "\n";
+                return kExitUsage;
             }
             if (status == kExitOk) status = kExitFindings;
             continue;
         }
         if (inPlace) {
-            if (!changed) continue;   // never touch a file that is already formatted
-            bool binaryInput = sources.compression(id) == rib::Compression::Gzip;
-            for (const auto& t : doc.tokens)
-                if (t.binary) binaryInput = true;
-            if (binaryInput) {
+            RewriteSink sink(name, *source);
+            rib::FormatResult r = rib::formatStream(reader, &sink, style, run);
+            if (r.hasErrors) {
+                sink.abandon();
+                syntaxErrors();
+                continue;
+            }
+            if (r.binary && sink.changed()) {
+                sink.abandon();
                 std::cerr << "ribfmt: error: " << display
                           << ": binary or gzip file not rewritten in place (ribfmt writes ASCII; use ribconv)\n";
                 status = kExitUsage;
                 continue;
             }
-            std::string err;
-            if (!rib::writeFileAtomically(name, formatted, &err)) {
-                std::cerr << "ribfmt: error: " << err << " (" << display << " is unchanged)\n";
+            if (r.writeFailed || !sink.close()) {
+                sink.abandon();
+                std::cerr << "ribfmt: error: " << sink.error() << " (" << display << " is unchanged)\n";
                 status = kExitUsage;
             }
             continue;
         }
-        if (!out.write(formatted)) {
-            std::cerr << "ribfmt: error: " << out.error() << "\n";
+        HeldStdout held;
+        rib::FormatResult r = rib::formatStream(reader, &held, style, run);
+        if (r.hasErrors) {
+            held.discard();
+            syntaxErrors();
+            continue;
+        }
+        if (r.writeFailed || !held.commit()) {
+            held.discard();
+            std::cerr << "ribfmt: error: " << held.error() << "\n";
             return kExitUsage;
         }
     }

@@ -1,15 +1,24 @@
 // SPDX-License-Identifier: Apache-2.0
 // Lossless document mode: every token and comment with its source text and range, grouped
-// into requests, for the formatter. Values are not bound and archives are not followed.
+// into requests, for the formatter: streamed item by item (DocumentReader) or whole
+// (parseDocument). Values are not bound and archives are not followed.
 #include "rib/document.hpp"
 
+#include <algorithm>
+#include <array>
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
 #endif
 
 #include "rib/lexer.hpp"
@@ -145,6 +154,195 @@ std::size_t positionalGroups(const RequestInfo& info, const std::vector<Group>& 
     return r;
 }
 
+
+/// Groups lexer tokens into requests and reports the syntax errors, for both the whole
+/// Document and the streaming reader. Indices are the caller's token indices.
+class Grouper {
+public:
+    enum class Role : std::uint8_t {
+        Comment,   ///< a comment: inside the open request if a value follows, else between
+        Request,   ///< a request name: the previous request, if any, was closed (closed())
+        Value,     ///< part of the open request
+        Lone,      ///< a token outside any request
+    };
+    struct Closed {
+        std::optional<RequestId> id;
+        std::uint32_t firstToken = 0, endToken = 0, paramsBegin = 0;
+    };
+    using Report = void (*)(void* ctx, DiagCode, const SourceRange&, std::string);
+
+    Grouper(FileId file, Report sink, void* ctx) : m_file(file), m_report(sink), m_ctx(ctx) {}
+
+    /// Classifies one token occupying the caller's indices [first, last] (a binary float
+    /// array may occupy several).
+    Role feed(const Token& t, const Lexer& lexer, std::uint32_t first, std::uint32_t last) {
+        // The common case first: a number or string inside the open request's array.
+        if (m_open && m_inArray && (t.kind == TokenKind::Integer || t.kind == TokenKind::Real)) {
+            m_lastValue = last;
+            if (m_arrayString) report(DiagCode::MixedArray, t.range(m_file), "array mixes strings and numbers");
+            m_arrayNumeric = true;   // the group's flags already say what it holds
+            ++m_groups.back().count;
+            return Role::Value;
+        }
+        return feedSlow(t, lexer, first, last);
+    }
+
+private:
+    Role feedSlow(const Token& t, const Lexer& lexer, std::uint32_t first, std::uint32_t last) {
+        const SourceRange range = t.range(m_file);
+        switch (t.kind) {
+            case TokenKind::Comment:
+            case TokenKind::StructureComment: return Role::Comment;
+            case TokenKind::Name: {
+                m_closed = close();
+                m_id = t.knownRequest ? std::optional<RequestId>(t.request) : std::nullopt;
+                m_first = first;
+                m_lastValue = last;
+                m_open = true;
+                m_strayReported = false;
+                if (!t.knownRequest) {
+                    std::string name(lexer.nameText(t));
+                    std::string msg = "unknown request '" + name + "'";
+                    if (const RequestInfo* s = suggestRequest(name)) msg += "; did you mean '" + std::string(s->name) + "'?";
+                    report(DiagCode::UnknownRequest, range, std::move(msg));
+                }
+                return Role::Request;
+            }
+            case TokenKind::Invalid:
+                report(t.error, range, lexer.errorMessage(t));
+                if (!m_open) return Role::Lone;
+                m_lastValue = last;
+                return Role::Value;
+            default: break;
+        }
+        if (!m_open) {
+            if (!m_strayReported) {
+                report(DiagCode::UnexpectedToken, range, "expected a request name, found " + std::string(toString(t.kind)));
+                m_strayReported = true;
+            }
+            return Role::Lone;
+        }
+        m_lastValue = last;
+        switch (t.kind) {
+            case TokenKind::ArrayBegin:
+                if (m_inArray) {
+                    report(DiagCode::NestedArray, range, "arrays cannot be nested");
+                    return Role::Value;
+                }
+                m_inArray = true;
+                m_arrayString = m_arrayNumeric = false;
+                m_arrayRange = range;
+                m_groups.push_back({first, true, true, false, 0});
+                return Role::Value;
+            case TokenKind::ArrayEnd:
+                if (!m_inArray) {
+                    report(DiagCode::UnbalancedBracket, range, "']' without a matching '['");
+                    return Role::Value;
+                }
+                m_inArray = false;
+                return Role::Value;
+            case TokenKind::FloatArray:
+                if (m_inArray) {
+                    report(DiagCode::NestedArray, range, "a binary float array inside '[' ']' nests arrays");
+                    return Role::Value;
+                }
+                m_groups.push_back({first, true, true, false, t.valueSize});
+                return Role::Value;
+            default: break;
+        }
+        const bool isString = t.kind == TokenKind::String;
+        if (m_inArray) {
+            Group& g = m_groups.back();
+            if ((isString && m_arrayNumeric) || (!isString && m_arrayString))
+                report(DiagCode::MixedArray, range, "array mixes strings and numbers");
+            m_arrayString |= isString;
+            m_arrayNumeric |= !isString;
+            g.string = m_arrayString;
+            g.numeric = !m_arrayString;
+            ++g.count;
+        } else {
+            m_groups.push_back({first, false, !isString, isString, 1});
+        }
+        return Role::Value;
+    }
+
+public:
+    /// Ends the open request (at a request name or the end of input).
+    std::optional<Closed> close() {
+        if (!m_open) return std::nullopt;
+        if (m_inArray) {
+            report(DiagCode::UnbalancedBracket, m_arrayRange, "array is not closed");
+            m_inArray = false;
+        }
+        Closed c;
+        c.id = m_id;
+        c.firstToken = m_first;
+        c.endToken = m_lastValue + 1;
+        c.paramsBegin = c.endToken;
+        if (m_id) {
+            const RequestInfo& info = requestInfo(*m_id);
+            std::size_t pos = positionalGroups(info, m_groups, m_colorSamples);
+            if (pos < m_groups.size()) c.paramsBegin = m_groups[pos].token;
+            if (*m_id == RequestId::ColorSamples && !m_groups.empty() && m_groups[0].array && m_groups[0].count > 0 &&
+                m_groups[0].count % 3 == 0)
+                m_colorSamples = m_groups[0].count / 3;
+        }
+        m_open = false;
+        m_groups.clear();
+        return c;
+    }
+
+    /// Inside the open request's array of numbers (where a run of numbers may be fed at once).
+    bool inNumericArray() const { return m_open && m_inArray && !m_arrayString; }
+    /// `count` more numbers of the numeric array, the last at index `last`.
+    void feedNumbers(std::uint32_t count, std::uint32_t last) {
+        m_lastValue = last;
+        m_arrayNumeric = true;
+        m_groups.back().count += count;
+    }
+
+    /// The request closed by the last Role::Request, if one was open.
+    const std::optional<Closed>& closed() const { return m_closed; }
+    bool open() const { return m_open; }
+    std::uint32_t lastValue() const { return m_lastValue; }
+    /// The caller moved its tokens down by `delta` indices (only the open request's name
+    /// and later tokens remain).
+    void rebase(std::uint32_t delta) {
+        m_first -= delta;
+        m_lastValue -= delta;
+        for (Group& g : m_groups) g.token -= delta;
+    }
+
+private:
+    void report(DiagCode code, const SourceRange& r, std::string msg) { m_report(m_ctx, code, r, std::move(msg)); }
+
+    FileId m_file;
+    Report m_report;
+    void* m_ctx;
+    bool m_open = false;
+    std::optional<RequestId> m_id;
+    std::uint32_t m_first = 0;
+    std::uint32_t m_lastValue = 0;
+    std::vector<Group> m_groups;
+    bool m_inArray = false;
+    bool m_arrayString = false, m_arrayNumeric = false;
+    SourceRange m_arrayRange;
+    std::uint32_t m_colorSamples = 3;
+    bool m_strayReported = false;
+    std::optional<Closed> m_closed;
+};
+
+/// A binary token's ASCII spelling (the Document's and the streaming reader's).
+std::string binarySpelling(const Token& t, const Lexer& lexer) {
+    switch (t.kind) {
+        case TokenKind::Name: return std::string(lexer.nameText(t));
+        case TokenKind::Integer: return std::to_string(t.i);
+        case TokenKind::Real: return realText(t.f);
+        case TokenKind::String: return quoteString(lexer.stringValue(t));
+        default: return {};
+    }
+}
+
 }  // namespace
 
 Document parseDocument(SourceManager& sources, FileId file, DiagnosticEngine& diags) {
@@ -165,43 +363,21 @@ Document parseDocument(SourceManager& sources, FileId file, DiagnosticEngine& di
     reserveLarge(doc.requests, all->size() / 256 + 16);
     ViewStream stream(*all);
     Lexer lexer(stream, file);
-    auto report = [&](DiagCode code, const SourceRange& r, std::string msg) {
-        diags.report(code, r, std::move(msg));
-        if (diagInfo(code).severity >= Severity::Error) doc.hasErrors = true;
-    };
-
-    // The request being built.
-    bool open = false;
-    std::size_t requestIndex = 0;
-    std::vector<Group> groups;
-    bool inArray = false;
-    bool arrayString = false, arrayNumeric = false;
-    std::uint32_t lastValueToken = 0;
-    std::uint32_t colorSamples = 3;
-    bool strayReported = false;
-    std::vector<float> colorValues;   // ColorSamples' first array, to track the count
-
-    auto close = [&]() {
-        if (!open) return;
-        SyntaxRequest& req = doc.requests[requestIndex];
-        if (inArray) {
-            report(DiagCode::UnbalancedBracket, doc.tokens[groups.back().token].range, "array is not closed");
-            inArray = false;
-        }
-        req.endToken = lastValueToken + 1;
-        req.paramsBegin = req.endToken;
-        if (req.id) {
-            const RequestInfo& info = requestInfo(*req.id);
-            std::size_t pos = positionalGroups(info, groups, colorSamples);
-            if (pos < groups.size()) req.paramsBegin = groups[pos].token;
-            if (*req.id == RequestId::ColorSamples && !groups.empty() && groups[0].array && groups[0].count > 0 &&
-                groups[0].count % 3 == 0)
-                colorSamples = groups[0].count / 3;
-        }
-        const SyntaxToken& last = doc.tokens[req.endToken - 1];
-        req.range.end = last.range.end;
-        open = false;
-        groups.clear();
+    struct Ctx {
+        DiagnosticEngine& diags;
+        Document& doc;
+    } ctx{diags, doc};
+    Grouper grouper(file, [](void* c, DiagCode code, const SourceRange& r, std::string msg) {
+        auto& x = *static_cast<Ctx*>(c);
+        x.diags.report(code, r, std::move(msg));
+        if (diagInfo(code).severity >= Severity::Error) x.doc.hasErrors = true;
+    }, &ctx);
+    auto closeRequest = [&](const std::optional<Grouper::Closed>& c) {
+        if (!c) return;
+        SyntaxRequest& req = doc.requests.back();
+        req.endToken = c->endToken;
+        req.paramsBegin = c->paramsBegin;
+        req.range.end = doc.tokens[req.endToken - 1].range.end;
     };
 
     for (;;) {
@@ -217,112 +393,572 @@ Document parseDocument(SourceManager& sources, FileId file, DiagnosticEngine& di
         st.range = t.range(file);
         if (!t.binary || t.kind == TokenKind::Invalid) {
             st.text = lexer.bytes(t.begin, t.end);
-        } else {
-            std::string s;
-            switch (t.kind) {
-                case TokenKind::Name: s = std::string(lexer.nameText(t)); break;
-                case TokenKind::Integer: s = std::to_string(t.i); break;
-                case TokenKind::Real: s = realText(t.f); break;
-                case TokenKind::String: s = quoteString(lexer.stringValue(t)); break;
-                case TokenKind::FloatArray: {
-                    std::vector<float> v(t.valueSize);
-                    lexer.floatArray(t, v.data());
-                    s = "[";
-                    for (std::size_t k = 0; k < v.size(); ++k) {
-                        if (k) s += ' ';
-                        s += realText(v[k]);   // `[4.0 -0.0]`: elements must re-lex as reals
-                    }
-                    s += ']';
-                    break;
-                }
-                default: break;
+        } else if (t.kind == TokenKind::FloatArray) {
+            std::vector<float> v(t.valueSize);
+            lexer.floatArray(t, v.data());
+            std::string s = "[";
+            for (std::size_t k = 0; k < v.size(); ++k) {
+                if (k) s += ' ';
+                s += realText(v[k]);   // `[4.0 -0.0]`: elements must re-lex as reals
             }
+            s += ']';
             st.text = doc.ownedText.emplace_back(std::move(s));
+        } else {
+            st.text = doc.ownedText.emplace_back(binarySpelling(t, lexer));
         }
         const auto index = static_cast<std::uint32_t>(doc.tokens.size());
         doc.tokens.push_back(st);
         lexer.clearScratch();
-
-        switch (t.kind) {
-            case TokenKind::Comment:
-            case TokenKind::StructureComment: continue;
-            case TokenKind::Name: {
-                close();
-                SyntaxRequest req;
-                if (t.knownRequest) req.id = t.request;
-                req.firstToken = index;
-                req.range = st.range;
-                lastValueToken = index;
-                doc.requests.push_back(req);
-                requestIndex = doc.requests.size() - 1;
-                open = true;
-                strayReported = false;
-                if (!t.knownRequest) {
-                    std::string name(lexer.nameText(t));
-                    std::string msg = "unknown request '" + name + "'";
-                    if (const RequestInfo* s = suggestRequest(name)) msg += "; did you mean '" + std::string(s->name) + "'?";
-                    report(DiagCode::UnknownRequest, st.range, std::move(msg));
-                }
-                continue;
-            }
-            case TokenKind::Invalid:
-                report(t.error, st.range, lexer.errorMessage(t));
-                if (open) lastValueToken = index;
-                continue;
-            default: break;
-        }
-        if (!open) {
-            if (!strayReported) {
-                report(DiagCode::UnexpectedToken, st.range,
-                       "expected a request name, found " + std::string(toString(t.kind)));
-                strayReported = true;
-            }
-            continue;
-        }
-        lastValueToken = index;
-        switch (t.kind) {
-            case TokenKind::ArrayBegin:
-                if (inArray) {
-                    report(DiagCode::NestedArray, st.range, "arrays cannot be nested");
-                    continue;
-                }
-                inArray = true;
-                arrayString = arrayNumeric = false;
-                groups.push_back({index, true, true, false, 0});
-                continue;
-            case TokenKind::ArrayEnd:
-                if (!inArray) {
-                    report(DiagCode::UnbalancedBracket, st.range, "']' without a matching '['");
-                    continue;
-                }
-                inArray = false;
-                continue;
-            case TokenKind::FloatArray:
-                if (inArray) {
-                    report(DiagCode::NestedArray, st.range, "a binary float array inside '[' ']' nests arrays");
-                    continue;
-                }
-                groups.push_back({index, true, true, false, t.valueSize});
-                continue;
-            default: break;
-        }
-        const bool isString = t.kind == TokenKind::String;
-        if (inArray) {
-            Group& g = groups.back();
-            if ((isString && arrayNumeric) || (!isString && arrayString)) {
-                report(DiagCode::MixedArray, st.range, "array mixes strings and numbers");
-            }
-            arrayString |= isString;
-            arrayNumeric |= !isString;
-            g.string = arrayString;
-            g.numeric = !arrayString;
-            ++g.count;
-        } else {
-            groups.push_back({index, false, !isString, isString, 1});
+        if (grouper.feed(t, lexer, index, index) == Grouper::Role::Request) {
+            closeRequest(grouper.closed());
+            SyntaxRequest req;
+            if (t.knownRequest) req.id = t.request;
+            req.firstToken = index;
+            req.range = st.range;
+            doc.requests.push_back(req);
         }
     }
-    close();
+    closeRequest(grouper.close());
+    if (!lexer.streamError().empty()) {   // a mapped or memory input has none; kept for safety
+        diags.report(sources.compression(file) == Compression::Gzip ? DiagCode::GzipError : DiagCode::ReadError,
+                     SourceRange{file, lexer.line(), 1, lexer.offset(), lexer.offset()}, lexer.streamError());
+        doc.hasErrors = true;
+    }
     return doc;
 }
+
+// ---------------------------------------------------------------------------------------
+// Streaming reader
+
+namespace {
+
+/// The reader's token storage: a vector whose growth neither zero-fills nor checks capacity
+/// per token on the number-run path (room is made for a block of tokens at once).
+class TokenBuffer {
+public:
+    TokenBuffer() = default;
+    TokenBuffer(const TokenBuffer&) = delete;
+    TokenBuffer& operator=(const TokenBuffer&) = delete;
+    ~TokenBuffer() { ::operator delete(m_data); }
+
+    std::size_t size() const { return m_size; }
+    std::size_t capacity() const { return m_cap; }
+    bool empty() const { return m_size == 0; }
+    ItemToken* data() { return m_data; }
+    const ItemToken* data() const { return m_data; }
+    ItemToken& operator[](std::size_t k) { return m_data[k]; }
+    ItemToken& back() { return m_data[m_size - 1]; }
+    void clear() { m_size = 0; }
+    /// Room for `n` more tokens; returns where the next one goes.
+    ItemToken* reserveMore(std::size_t n) {
+        if (m_cap - m_size < n) grow(m_size + n);
+        return m_data + m_size;
+    }
+    /// Keeps the tokens written through reserveMore() up to `end`.
+    void commit(const ItemToken* end) { m_size = static_cast<std::size_t>(end - m_data); }
+    void push_back(const ItemToken& t) { *reserveMore(1) = t, ++m_size; }
+    ItemToken& emplace_back() {
+        ItemToken* t = reserveMore(1);
+        *t = ItemToken{};
+        ++m_size;
+        return *t;
+    }
+    void resize(std::size_t n) { m_size = std::min(m_size, n); }   // shrinking only
+    void assign(const ItemToken& t) {
+        m_size = 0;
+        push_back(t);
+    }
+    void eraseFront(std::size_t n) {
+        std::memmove(m_data, m_data + n, (m_size - n) * sizeof(ItemToken));
+        m_size -= n;
+    }
+
+private:
+    void grow(std::size_t need) {
+        const std::size_t cap = std::max({need, m_cap * 2, std::size_t{1024}});
+        auto* fresh = static_cast<ItemToken*>(::operator new(cap * sizeof(ItemToken)));   // implicit-lifetime type
+        if (m_size) std::memcpy(fresh, m_data, m_size * sizeof(ItemToken));
+        ::operator delete(m_data);
+        m_data = fresh;
+        m_cap = cap;
+    }
+    ItemToken* m_data = nullptr;
+    std::size_t m_size = 0;
+    std::size_t m_cap = 0;
+};
+
+}  // namespace
+
+struct DocumentReader::Impl {
+    /// Where a token sits in the source: kept for the tokens that may start or end an item.
+    struct Pos {
+        std::uint64_t begin = 0, end = 0;
+        std::uint32_t line = 0;
+        std::uint32_t newlines = 0;
+    };
+
+    Impl(SourceManager& src, FileId id, DiagnosticEngine& engine, LexOptions options)
+        : sources(src),
+          file(id),
+          diags(engine),
+          stream(src.stream(id)),
+          lexer(*stream, id, options),
+          grouper(id, [](void* c, DiagCode code, const SourceRange& r, std::string msg) {
+              auto& x = *static_cast<Impl*>(c);
+              x.diags.report(code, r, std::move(msg));
+              if (diagInfo(code).severity >= Severity::Error) x.hasErrors = true;
+          }, this) {}
+
+    void push(SyntaxKind kind, const Token& t, std::uint64_t offset, std::uint32_t size, bool owned,
+              std::uint32_t newlines) {
+        ItemToken it;
+        it.offset = offset;
+        it.size = size;
+        it.kind = kind;
+        it.flags = static_cast<std::uint8_t>((t.binary ? ItemToken::Binary : 0) | (owned ? ItemToken::Owned : 0));
+        it.newlinesBefore = static_cast<std::uint16_t>(std::min<std::uint32_t>(newlines, 0xFFFF));
+        tokens.push_back(it);
+    }
+    void pushOwned(SyntaxKind kind, const Token& t, std::string_view text, std::uint32_t newlines) {
+        const std::size_t at = spellings.size();
+        spellings.append(text);
+        push(kind, t, at, static_cast<std::uint32_t>(text.size()), true, newlines);
+    }
+
+    /// Appends the token's ItemTokens; returns the index of the last one.
+    std::uint32_t store(const Token& t) {
+        const SyntaxKind kind = syntaxKind(t.kind);
+        if (!t.binary) {
+            ItemToken& it = tokens.emplace_back();
+            it.offset = t.begin;
+            it.size = static_cast<std::uint32_t>(t.end - t.begin);
+            it.kind = kind;
+            it.newlinesBefore = static_cast<std::uint16_t>(std::min<std::uint32_t>(t.newlinesBefore, 0xFFFF));
+            if (t.store == StringStore::Scratch) lexer.clearScratch();
+            return static_cast<std::uint32_t>(tokens.size() - 1);
+        }
+        if (t.kind == TokenKind::Invalid) {
+            push(kind, t, t.begin, static_cast<std::uint32_t>(t.end - t.begin), false, t.newlinesBefore);
+        } else if (t.kind == TokenKind::FloatArray) {
+            floats.resize(t.valueSize);
+            lexer.floatArray(t, floats.data());
+            pushOwned(SyntaxKind::ArrayBegin, t, "[", t.newlinesBefore);
+            for (float f : floats) pushOwned(SyntaxKind::Real, t, realText(f), 0);   // `4.0`, `-0.0`
+            pushOwned(SyntaxKind::ArrayEnd, t, "]", 0);
+        } else {
+            pushOwned(kind, t, binarySpelling(t, lexer), t.newlinesBefore);
+        }
+        if (t.binary) binary = true;
+        lexer.clearScratch();
+        return static_cast<std::uint32_t>(tokens.size() - 1);
+    }
+
+    DocumentItem makeItem(std::uint32_t first, std::uint32_t end, const Pos& a, const Pos& b) const {
+        DocumentItem item;
+        item.tokens = std::span<const ItemToken>(tokens.data() + first, end - first);
+        item.paramsBegin = end - first;
+        item.begin = a.begin;
+        item.end = b.end;
+        item.firstLine = a.line;
+        item.lastLine = b.line;
+        item.newlinesBefore = a.newlines;
+        return item;
+    }
+
+    /// Queues the closed request and the tokens after it (which are lone items).
+    void queueClosed(const Grouper::Closed& c, std::uint32_t tailEnd) {
+        DocumentItem item = makeItem(c.firstToken, c.endToken, namePos, Pos{0, lastValueEnd, lastValueLine, 0});
+        item.id = c.id;
+        item.request = true;
+        item.paramsBegin = c.paramsBegin - c.firstToken;
+        ready.push_back(item);
+        for (std::uint32_t k = c.endToken; k < tailEnd; ++k) {
+            const Pos& p = tail[k - c.endToken];
+            ready.push_back(makeItem(k, k + 1, p, p));
+        }
+    }
+
+    void finishBatch() {
+        // Every ready item was handed out: drop their tokens, keeping the open request's.
+        ready.clear();
+        readyPos = 0;
+        if (keepFirst > 0) {
+            if (keepFirst < tokens.size()) {
+                // Only the new request's name (one token) remains; keep its spelling.
+                ItemToken name = tokens[keepFirst];
+                if (name.flags & ItemToken::Owned) {
+                    std::string s = spellings.substr(static_cast<std::size_t>(name.offset), name.size);
+                    spellings.assign(s);
+                    name.offset = 0;
+                } else {
+                    spellings.clear();
+                }
+                tokens.assign(name);
+                grouper.rebase(keepFirst);
+            } else {
+                tokens.clear();
+                spellings.clear();
+            }
+            keepFirst = 0;
+        } else if (!grouper.open()) {
+            tokens.clear();
+            spellings.clear();
+        }
+        tail.clear();
+        updateKeep();
+    }
+
+    void updateKeep() {
+        std::uint64_t k = grouper.open() ? namePos.begin : lexer.offset();
+        if (!ready.empty()) k = std::min(k, ready[readyPos > 0 ? readyPos - 1 : 0].begin);   // handed out
+        lexer.setKeepFrom(std::min(k, pinned));
+    }
+
+    void fillWindow(DocumentItem& item) const {
+        std::uint64_t lo = std::min(item.begin, pinned);
+        std::uint64_t hi = lexer.offset();
+        item.window = lexer.bytes(lo, hi);
+        item.windowBase = lo;
+        item.spellings = spellings;
+    }
+
+    /// Resident source bytes from `pos` on (the lexer's window; probed, it has no accessor).
+    std::string_view residentFrom(std::uint64_t pos) const {
+        std::uint64_t lo = 0, hi = 4096;
+        while (!lexer.bytes(pos, pos + hi).empty()) {
+            lo = hi;
+            if (hi > (std::uint64_t{1} << 40)) break;
+            hi *= 2;
+        }
+        while (hi - lo > 1) {   // lo is resident, hi is not
+            const std::uint64_t mid = lo + (hi - lo) / 2;
+            if (lexer.bytes(pos, pos + mid).empty()) hi = mid;
+            else lo = mid;
+        }
+        return lexer.bytes(pos, pos + lo);
+    }
+
+    /// Splits `text` (from source offset `start`, on line `line`) into whitespace-separated
+    /// number tokens, appended to `tokens` with their lines in `runLines`, up to the first
+    /// byte that is neither (returned: its index, or text.size()). Sixteen bytes at a time.
+    std::size_t splitNumbers(std::string_view text, std::uint64_t start, std::uint32_t line) {
+        static constexpr std::uint8_t kSpace = 1, kNumber = 2, kReal = 4, kBreak = 8;
+        static constexpr auto classes = [] {
+            std::array<std::uint8_t, 256> c{};
+            for (unsigned char w : {' ', '\t', '\f', '\v'}) c[w] = kSpace;
+            c['\n'] = c['\r'] = kSpace | kBreak;
+            for (unsigned char n : {'+', '-'}) c[n] = kNumber;
+            for (unsigned char n : {'.', 'e', 'E'}) c[n] = kNumber | kReal;
+            for (int d = '0'; d <= '9'; ++d) c[static_cast<unsigned char>(d)] = kNumber;
+            return c;
+        }();
+        const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+        const std::size_t n = text.size();
+        std::size_t i = 0;
+        std::uint32_t nl = 0;
+        ItemToken* out = tokens.reserveMore(40);
+        auto emit = [&](std::size_t from, std::size_t to, bool real) {
+            if (nl) {   // a line break before this token: where its line starts
+                lineMarks.push_back({static_cast<std::uint32_t>(out - tokens.data()), line});
+            }
+            *out++ = ItemToken{start + from, static_cast<std::uint32_t>(to - from),
+                               real ? SyntaxKind::Real : SyntaxKind::Integer, 0,
+                               static_cast<std::uint16_t>(std::min<std::uint32_t>(nl, 0xFFFF))};
+            nl = 0;
+        };
+        // Commits what was written and makes room for the next block's tokens.
+        auto room = [&]() {
+            tokens.commit(out);
+            out = tokens.reserveMore(40);   // a 64-byte block ends at most 32 tokens
+        };
+#if defined(__SSE2__)
+        // Blocks of 64 bytes: masks of whitespace, number bytes, `.eE` and LF; token starts
+        // and ends from the number mask's edges, paired in order. A CR or any other byte
+        // ends the block loop there (the scalar loop below goes on from it).
+        bool inToken = false;    // a token runs on from the previous block
+        std::size_t tokStart = 0;
+        bool tokReal = false;
+        auto mask16 = [](const unsigned char* q, std::uint64_t& space, std::uint64_t& num, std::uint64_t& real,
+                         std::uint64_t& lf, int shift) {
+            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(q));
+            const __m128i sp = _mm_or_si128(
+                _mm_cmpeq_epi8(v, _mm_set1_epi8(' ')),
+                _mm_and_si128(_mm_cmpgt_epi8(v, _mm_set1_epi8(8)), _mm_cmplt_epi8(v, _mm_set1_epi8(13))));   // \t \n \v \f
+            const __m128i digit = _mm_and_si128(_mm_cmpgt_epi8(v, _mm_set1_epi8('0' - 1)),
+                                                _mm_cmplt_epi8(v, _mm_set1_epi8('9' + 1)));
+            const __m128i re = _mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8('.')),
+                                            _mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8('e')),
+                                                         _mm_cmpeq_epi8(v, _mm_set1_epi8('E'))));
+            const __m128i sign = _mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8('+')), _mm_cmpeq_epi8(v, _mm_set1_epi8('-')));
+            space |= std::uint64_t(static_cast<unsigned>(_mm_movemask_epi8(sp))) << shift;
+            num |= std::uint64_t(static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(_mm_or_si128(digit, re), sign))))
+                   << shift;
+            real |= std::uint64_t(static_cast<unsigned>(_mm_movemask_epi8(re))) << shift;
+            lf |= std::uint64_t(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8('\n')))))
+                  << shift;
+        };
+        // Bits [from, to) of a 64-bit mask (0 <= from <= to <= 64).
+        auto range = [](unsigned from, unsigned to) -> std::uint64_t {
+            if (from >= 64) return 0;
+            const std::uint64_t hi = to >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << to) - 1;
+            return hi & ~((std::uint64_t{1} << from) - 1);
+        };
+        auto breaksIn = [&](std::uint64_t lf, unsigned from, unsigned to) {
+            if (const std::uint64_t m = lf & range(from, to)) {
+                const auto k = static_cast<std::uint32_t>(std::popcount(m));
+                nl += k;
+                line += k;
+            }
+        };
+        while (i + 64 <= n) {
+            room();
+            std::uint64_t space = 0, num = 0, real = 0, lf = 0;
+            mask16(b + i, space, num, real, lf, 0);
+            mask16(b + i + 16, space, num, real, lf, 16);
+            mask16(b + i + 32, space, num, real, lf, 32);
+            mask16(b + i + 48, space, num, real, lf, 48);
+            const std::uint64_t other = ~(space | num);
+            const unsigned limit = other ? static_cast<unsigned>(std::countr_zero(other)) : 64;
+            const std::uint64_t valid = range(0, limit);
+            num &= valid;
+            lf &= valid;
+            // A token's first byte follows a non-number byte; its last byte precedes one. A
+            // token reaching the block's end ends there only if the next byte is no number
+            // byte (or the text ends, or the block stops at another byte).
+            const bool nextNum = limit == 64 && i + 64 < n && (classes[b[i + 64]] & kNumber);
+            std::uint64_t starts = num & ~((num << 1) | (inToken ? 1u : 0u));
+            std::uint64_t ends = num & ~((num >> 1) | (nextNum ? std::uint64_t{1} << 63 : 0));
+            unsigned prev = 0;   // first bit after the last token end (whitespace starts here)
+            if (inToken) {
+                if (!ends && limit == 64) {   // the token spans the whole block
+                    tokReal |= (real & valid) != 0;
+                    i += 64;
+                    continue;
+                }
+                const auto k = static_cast<unsigned>(std::countr_zero(ends));
+                ends &= ends - 1;
+                tokReal |= (real & range(0, k + 1)) != 0;
+                emit(tokStart, i + k + 1, tokReal);
+                inToken = false;
+                prev = k + 1;
+            }
+            while (starts) {
+                const auto st = static_cast<unsigned>(std::countr_zero(starts));
+                starts &= starts - 1;
+                breaksIn(lf, prev, st);
+                if (!ends) {   // runs into the next block
+                    inToken = true;
+                    tokStart = i + st;
+                    tokReal = (real & range(st, 64)) != 0;
+                    prev = 64;
+                    break;
+                }
+                const auto k = static_cast<unsigned>(std::countr_zero(ends));
+                ends &= ends - 1;
+                emit(i + st, i + k + 1, (real & range(st, k + 1)) != 0);
+                prev = k + 1;
+            }
+            if (!inToken) breaksIn(lf, prev, limit);
+            if (limit < 64) {   // a CR or another byte: the scalar loop takes it from here
+                i += limit;
+                break;
+            }
+            i += 64;
+        }
+        if (inToken) {   // finish the open token in the scalar loop
+            room();
+            while (i < n && (classes[b[i]] & kNumber)) tokReal |= (classes[b[i++]] & kReal) != 0;
+            emit(tokStart, i, tokReal);
+        }
+#endif
+        for (;;) {
+            room();
+            while (i < n && (classes[b[i]] & kSpace)) {
+                if ((classes[b[i]] & kBreak) && (b[i] == '\n' || i + 1 >= n || b[i + 1] != '\n')) {
+                    ++line;
+                    ++nl;
+                }
+                ++i;
+            }
+            if (i >= n || !(classes[b[i]] & kNumber)) break;
+            const std::size_t t = i;
+            bool real = false;
+            while (i < n && (classes[b[i]] & kNumber)) real |= (classes[b[i++]] & kReal) != 0;
+            emit(t, i, real);
+        }
+        tokens.commit(out);
+        return i;
+    }
+
+    /// Inside an array of numbers: takes the plain ASCII numbers that follow with the
+    /// lexer's numberRun (several times cheaper than one next() each) and finds their bytes
+    /// by splitting the same text at whitespace. Returns false if it took nothing.
+    bool numberRun() {
+        const std::uint64_t start = lexer.offset();
+        const std::string_view text = residentFrom(start);
+        if (text.size() < 64) return false;
+        // The tokens are appended speculatively and cut to what numberRun takes. A binary
+        // number after them would be taken too, and its spelling is not in the text: then
+        // everything is left to next().
+        const std::size_t before = tokens.size();
+        const std::uint32_t firstLine = lexer.line();
+        lineMarks.clear();
+        const std::size_t stopAt = splitNumbers(text, start, firstLine);
+        const auto c = static_cast<unsigned char>(stopAt < text.size() ? text[stopAt] : 0);
+        if (tokens.size() == before || (c >= 0200 && c <= 0217) || c == 0244) {
+            // Splitting again after each next() would be quadratic: not in this array again.
+            if (tokens.size() != before) runOff = true;
+            tokens.resize(before);
+            return false;
+        }
+        runFloats.clear();
+        const Lexer::NumberRun r = lexer.numberRun(runFloats, runInts, false);
+        // The numbers taken are the first tokens, ending where the lexer stopped.
+        const std::uint64_t stop = lexer.offset();
+        std::size_t taken = 0;
+        const std::size_t split = tokens.size() - before;
+        while (taken < split && tokens[before + taken].offset + tokens[before + taken].size <= stop) ++taken;
+        tokens.resize(before + taken);
+        // Stopped inside the text (a number numberRun leaves to next(), say out of range), not
+        // at the window's end: the rest of this array goes token by token (else quadratic).
+        if (taken < split && start + text.size() - stop > 256) runOff = true;
+        if (r.count == 0 || taken == 0) return false;
+        grouper.feedNumbers(static_cast<std::uint32_t>(taken), static_cast<std::uint32_t>(tokens.size() - 1));
+        lastValueEnd = tokens.back().offset + tokens.back().size;
+        lastValueLine = firstLine;
+        const std::size_t lastIndex = tokens.size() - 1;
+        for (const auto& [index, line] : lineMarks)
+            if (index <= lastIndex) lastValueLine = line;
+        if (!tail.empty()) tail.clear();
+        return true;
+    }
+
+    /// Lexes until at least one item is ready (or the input ends).
+    void advance() {
+        while (ready.empty() && !ended) {
+            const Token& t = lexer.next();
+            if (t.kind == TokenKind::End) {
+                endOffset = t.begin;
+                trailingNewlines = t.newlinesBefore;
+                ended = true;
+                if (auto c = grouper.close()) queueClosed(*c, static_cast<std::uint32_t>(tokens.size()));
+                if (!lexer.streamError().empty()) {
+                    SourceRange r{file, lexer.line(), 1, lexer.offset(), lexer.offset()};
+                    diags.report(sources.compression(file) == Compression::Gzip ? DiagCode::GzipError
+                                                                                : DiagCode::ReadError,
+                                 r, lexer.streamError());
+                    hasErrors = true;
+                }
+                break;
+            }
+            const auto first = static_cast<std::uint32_t>(tokens.size());
+            // Read as scalars, not as one 16-byte load: the lexer has just stored them one by
+            // one, and a wider load would miss store forwarding (a stall on every token).
+            auto pos = [&t]() { return Pos{t.begin, t.end, t.line, t.newlinesBefore}; };
+            const std::uint32_t last = store(t);
+            switch (grouper.feed(t, lexer, first, last)) {
+                case Grouper::Role::Comment:
+                    if (grouper.open()) {
+                        tail.push_back(pos());
+                    } else {
+                        ready.push_back(makeItem(first, last + 1, pos(), pos()));
+                    }
+                    break;
+                case Grouper::Role::Value:
+                    lastValueEnd = t.end;
+                    lastValueLine = t.line;
+                    if (!tail.empty()) tail.clear();   // the comments before it are inside the request
+                    if (t.kind == TokenKind::ArrayBegin) runOff = false;
+                    if (!t.binary && !runOff && grouper.inNumericArray()) numberRun();
+                    break;
+                case Grouper::Role::Lone: ready.push_back(makeItem(first, last + 1, pos(), pos())); break;
+                case Grouper::Role::Request:
+                    if (const auto& c = grouper.closed()) queueClosed(*c, first);
+                    namePos = pos();
+                    lastValueEnd = namePos.end;
+                    lastValueLine = namePos.line;
+                    tail.clear();
+                    keepFirst = ready.empty() ? 0 : first;
+                    if (ready.empty()) {
+                        // Nothing before the name (start of input): it starts the buffer.
+                        if (first > 0) {
+                            tokens.eraseFront(first);
+                            grouper.rebase(first);
+                        }
+                        updateKeep();
+                    }
+                    break;
+            }
+        }
+    }
+
+    SourceManager& sources;
+    FileId file;
+    DiagnosticEngine& diags;
+    std::unique_ptr<SourceStream> stream;
+    Lexer lexer;
+    Grouper grouper;
+    TokenBuffer tokens;
+    std::string spellings;
+    std::vector<float> floats;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> lineMarks;   // numberRun: (token, line) at breaks
+    std::vector<float> runFloats;     // numberRun's values (unused)
+    bool runOff = false;              // numberRun is off for the rest of the current array
+    std::vector<std::int32_t> runInts;
+    std::vector<Pos> tail;            // tokens after the open request's last value
+    Pos namePos;                      // the open request's name
+    std::uint64_t lastValueEnd = 0;   // and its last value
+    std::uint32_t lastValueLine = 0;
+    std::vector<DocumentItem> ready;
+    std::size_t readyPos = 0;
+    std::uint32_t keepFirst = 0;      // index of the open request's name when a batch is out
+    std::uint64_t pinned = kNoPin;
+    bool hasErrors = false;
+    bool binary = false;
+    bool ended = false;
+    bool done = false;
+    std::uint64_t endOffset = 0;
+    std::uint32_t trailingNewlines = 0;
+    DocumentItem current;
+};
+
+DocumentReader::DocumentReader(SourceManager& sources, FileId file, DiagnosticEngine& diags, LexOptions options)
+    : m_impl(std::make_unique<Impl>(sources, file, diags, options)) {}
+
+DocumentReader::~DocumentReader() = default;
+
+const DocumentItem* DocumentReader::next() {
+    Impl& m = *m_impl;
+    if (m.done) return nullptr;
+    if (m.readyPos >= m.ready.size()) {
+        if (!m.ready.empty()) m.finishBatch();
+        m.advance();
+        if (m.ready.empty()) {
+            m.done = true;
+            m.tokens.clear();
+            m.spellings.clear();
+            return nullptr;
+        }
+    }
+    m.current = m.ready[m.readyPos++];
+    m.fillWindow(m.current);
+    return &m.current;
+}
+
+void DocumentReader::pin(std::uint64_t offset) {
+    m_impl->pinned = offset;
+    if (!m_impl->ended) m_impl->updateKeep();
+}
+
+std::string_view DocumentReader::bytes(std::uint64_t begin, std::uint64_t end) const {
+    return m_impl->lexer.bytes(begin, end);
+}
+
+std::uint64_t DocumentReader::residentEnd() const { return m_impl->lexer.offset(); }
+bool DocumentReader::hasErrors() const { return m_impl->hasErrors; }
+bool DocumentReader::sawBinary() const { return m_impl->binary; }
+bool DocumentReader::atEnd() const { return m_impl->done; }
+std::uint64_t DocumentReader::endOffset() const { return m_impl->endOffset; }
+std::uint32_t DocumentReader::trailingNewlines() const { return m_impl->trailingNewlines; }
 
 }  // namespace rib

@@ -3,13 +3,130 @@
 #include "number_text.hpp"
 
 #include <array>
+#include <bit>
 #include <charconv>
 #include <string>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
+// Dragonbox (shortest digits of a float, ~4x faster than std::to_chars) from libfmt's
+// headers alone: no library to link, nothing in librib's interface.
+#define FMT_HEADER_ONLY
+#include <fmt/format.h>
+
 namespace rib::detail {
+
+namespace {
+
+/// The 8 decimal digits of `n` (< 10^8, leading zeros included) as ASCII in one register,
+/// the most significant digit in the lowest byte (so storing it little-endian prints it).
+/// Built in registers from four independent digit-pair lookups: digits stored one by one
+/// and reloaded would stall store forwarding, and one long arithmetic chain is slower.
+inline std::uint64_t asciiDigits8(std::uint32_t n) {
+    static_assert(std::endian::native == std::endian::little);
+    static constexpr auto kPairs = [] {
+        std::array<std::uint16_t, 100> t{};
+        for (unsigned k = 0; k < 100; ++k) t[k] = static_cast<std::uint16_t>(('0' + k / 10) | (('0' + k % 10) << 8));
+        return t;
+    }();
+    const std::uint32_t hi = n / 10000, lo = n % 10000;
+    return std::uint64_t{kPairs[hi / 100]} | (std::uint64_t{kPairs[hi % 100]} << 16) |
+           (std::uint64_t{kPairs[lo / 100]} << 32) | (std::uint64_t{kPairs[lo % 100]} << 48);
+}
+
+inline void store8(char* p, std::uint64_t v) { std::memcpy(p, &v, 8); }
+
+inline int digitCount(std::uint32_t v) {
+    return 1 + (v >= 10) + (v >= 100) + (v >= 1000) + (v >= 10000) + (v >= 100000) + (v >= 1000000) +
+           (v >= 10000000) + (v >= 100000000);
+}
+
+}  // namespace
+
+char* shortestFloatChars(char* p, float f) {
+    // std::to_chars(p, e, f) without a format, byte for byte: the shortest digits that read
+    // back as `f`, printed as fixed or scientific (`1e-05`, `1.5e+20`), whichever is
+    // shorter, fixed on a tie. tests/write checks it against std::to_chars. Stores are of
+    // 8 bytes (the caller gives 32 bytes of room), so they need no calls.
+    if (std::isnan(f)) {
+        const char* s = std::signbit(f) ? "-nan" : "nan";
+        const std::size_t n = std::strlen(s);
+        std::memcpy(p, s, n);
+        return p + n;
+    }
+    if (std::signbit(f)) *p++ = '-';
+    if (std::isinf(f)) {
+        std::memcpy(p, "inf", 3);
+        return p + 3;
+    }
+    if (f == 0) {
+        *p++ = '0';
+        return p;
+    }
+    const auto dec = fmt::detail::dragonbox::to_decimal(std::fabs(f));
+    const auto sig = static_cast<std::uint32_t>(dec.significand);
+    const int e = dec.exponent;
+    const int d = digitCount(sig);   // at most 9 for a float
+    const int x = e + d - 1;         // scientific exponent, |x| <= 45
+    const int sciLen = d + (d > 1 ? 1 : 0) + 4;
+    const int fixedLen = e >= 0 ? d + e : (d + e > 0 ? d + 1 : 2 - e);
+    if (e >= 0 && fixedLen <= sciLen) {
+        // Fixed wins only while e <= 5, so the value is an integer below 10^14, and
+        // std::to_chars prints it exactly (2147483648, not the shortest 2147483600).
+        return std::to_chars(p, p + 20, static_cast<std::uint64_t>(std::fabs(f))).ptr;
+    }
+    // The digits: an optional leading one (9-digit significands) and up to 8 in `reg`.
+    const bool lead = d == 9;
+    const char leadDigit = static_cast<char>('0' + sig / 100000000);
+    const int n = lead ? 8 : d;
+    const std::uint64_t reg = lead ? asciiDigits8(sig % 100000000) : asciiDigits8(sig) >> (8 * (8 - d));
+    if (sciLen < fixedLen) {
+        if (lead) {
+            p[0] = leadDigit;
+            p[1] = '.';
+            store8(p + 2, reg);
+            p += 10;
+        } else {
+            p[0] = static_cast<char>(reg);
+            if (d > 1) {
+                p[1] = '.';
+                store8(p + 2, reg >> 8);
+                p += d + 1;
+            } else {
+                p += 1;
+            }
+        }
+        const int ax = x < 0 ? -x : x;
+        p[0] = 'e';
+        p[1] = x < 0 ? '-' : '+';
+        p[2] = static_cast<char>('0' + ax / 10);
+        p[3] = static_cast<char>('0' + ax % 10);
+        return p + 4;
+    }
+    if (d + e > 0) {   // the point inside the digits
+        int whole = d + e;
+        char* q = p;
+        if (lead) {
+            *q++ = leadDigit;
+            --whole;
+        }
+        // whole < n here (at least one digit follows the point), so the shifts are < 64.
+        const std::uint64_t low = whole ? reg & ((std::uint64_t{1} << (8 * whole)) - 1) : 0;
+        store8(q, low);
+        q[whole] = '.';
+        store8(q + whole + 1, reg >> (8 * whole));
+        return q + n + 1;
+    }
+    // 0.000ddd: at most 3 zeros after the point before fixed loses to scientific.
+    p[0] = '0';
+    p[1] = '.';
+    store8(p + 2, 0x3030303030303030ull);
+    char* q = p + 2 + (-e - d);
+    if (lead) *q++ = leadDigit;
+    store8(q, reg);
+    return q + n;
+}
 
 char* putFloatChars(char* p, float f) {
     if (f == 0 && std::signbit(f)) {   // "-0" would read as the integer 0
@@ -22,7 +139,7 @@ char* putFloatChars(char* p, float f) {
         std::memcpy(p, s, n);
         return p + n;
     }
-    return std::to_chars(p, p + 32, f).ptr;
+    return shortestFloatChars(p, f);
 }
 
 char* putDoubleChars(char* p, double d) {

@@ -11,6 +11,8 @@ namespace rib::detail {
 
 /// Writes the shortest round-trip spelling of `f` at `p` (room for 32 chars); returns the end.
 char* putFloatChars(char* p, float f);
+/// Exactly what std::to_chars(p, p + 32, f) writes (no special cases), only faster.
+char* shortestFloatChars(char* p, float f);
 char* putDoubleChars(char* p, double d);
 
 /// One number found in a Value's source bytes.

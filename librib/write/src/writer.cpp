@@ -63,7 +63,9 @@ std::string shortestFloat(float f) {
     return std::string(buf, e);
 }
 
-void appendQuoted(std::string& out, std::string_view s) {
+namespace {
+template <class Buf>
+void appendQuotedTo(Buf& out, std::string_view s) {
     out.push_back('"');
     std::size_t run = 0;   // start of the current run of bytes that need no escape
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -93,6 +95,10 @@ void appendQuoted(std::string& out, std::string_view s) {
     out.append(s.data() + run, s.size() - run);
     out.push_back('"');
 }
+}  // namespace
+
+void appendQuoted(std::string& out, std::string_view s) { appendQuotedTo(out, s); }
+void appendQuoted(ByteBuffer& out, std::string_view s) { appendQuotedTo(out, s); }
 
 namespace {
 
@@ -101,6 +107,13 @@ bool loadItems(SourceText* text, const Value& v, std::vector<detail::NumberItem>
     if (!text || !v.range.valid() || v.floats.empty()) return false;
     std::string_view bytes = text->text(v.range);
     if (bytes.empty()) return false;
+    // One binary float array (0310-0313): every element is the Call's float exactly, which
+    // is what having no items means; skip building one item per element.
+    const auto c = static_cast<unsigned char>(bytes[0]);
+    if (c >= 0310 && c <= 0313) {
+        const std::size_t l = c - 0310u + 1;
+        if (bytes.size() == 1 + l + 4 * v.floats.size()) return false;
+    }
     return detail::scanNumbers(bytes, items, v.floats.size());
 }
 
@@ -129,10 +142,9 @@ bool floatArgument(const Call& c, std::size_t i) {
     }
 }
 
-void appendInt(std::string& out, std::int32_t v) {
-    char buf[16];
-    char* e = std::to_chars(buf, buf + sizeof buf, v).ptr;
-    out.append(buf, e);
+void appendInt(ByteBuffer& out, std::int32_t v) {
+    char* p = out.extend(12);
+    out.commit(std::to_chars(p, p + 12, v).ptr);
 }
 
 }  // namespace
@@ -148,15 +160,12 @@ namespace {
 
 /// `forceReal`: the reader keeps this value as lexed (an undeclared parameter), so at least
 /// one element must be spelled as a real for the value to stay a float.
-void appendAsciiFloats(std::string& out, SourceText* text, const Value& v, bool brackets, bool forceReal) {
+void appendAsciiFloats(ByteBuffer& out, SourceText* text, const Value& v, bool brackets, bool forceReal) {
     bool have = loadItems(text, v, t_items);
     const std::size_t n = v.floats.size();
     // Numbers are printed straight into the output (room for the longest spelling of each,
-    // a space, brackets and a ".0"), then the string is cut to what was written.
-    const std::size_t at = out.size();
-    out.resize(at + n * 33 + 4);
-    char* const base = out.data() + at;
-    char* p = base;
+    // a space, brackets and a ".0"), and only what was written is kept.
+    char* p = out.extend(n * 33 + 4);
     if (brackets) *p++ = '[';
     bool anyReal = false;
     char* firstEnd = nullptr;
@@ -177,26 +186,23 @@ void appendAsciiFloats(std::string& out, SourceText* text, const Value& v, bool 
         p += 2;
     }
     if (brackets) *p++ = ']';
-    out.resize(at + static_cast<std::size_t>(p - base));
+    out.commit(p);
 }
 
-void appendAsciiValue(std::string& out, SourceText* text, const Value& v, bool bare, bool forceReal = false) {
+void appendAsciiValue(ByteBuffer& out, SourceText* text, const Value& v, bool bare, bool forceReal = false) {
     switch (v.type) {
     case ValueType::Int: appendInt(out, v.ints.empty() ? 0 : v.ints[0]); break;
     case ValueType::Float: appendAsciiFloats(out, text, v, false, forceReal); break;
     case ValueType::String: appendQuoted(out, v.strings.empty() ? std::string_view() : v.strings[0]); break;
     case ValueType::IntArray: {
-        const std::size_t at = out.size();
-        out.resize(at + v.ints.size() * 12 + 2);
-        char* const base = out.data() + at;
-        char* p = base;
+        char* p = out.extend(v.ints.size() * 12 + 2);
         *p++ = '[';
         for (std::size_t k = 0; k < v.ints.size(); ++k) {
             if (k) *p++ = ' ';
             p = std::to_chars(p, p + 11, v.ints[k]).ptr;
         }
         *p++ = ']';
-        out.resize(at + static_cast<std::size_t>(p - base));
+        out.commit(p);
         break;
     }
     case ValueType::FloatArray: appendAsciiFloats(out, text, v, !bare, forceReal); break;
@@ -258,14 +264,14 @@ namespace {
 constexpr std::size_t kMaxTrackedStrings = std::size_t{1} << 20;
 constexpr std::int32_t kMaxTokens = 65536;
 
-void putBE(std::string& out, std::uint64_t v, int bytes) {
+void putBE(ByteBuffer& out, std::uint64_t v, int bytes) {
     char b[8];
     for (int k = 0; k < bytes; ++k) b[k] = static_cast<char>((v >> (8 * (bytes - 1 - k))) & 0xFF);
     out.append(b, static_cast<std::size_t>(bytes));
 }
 
 /// A code byte and `bytes` big-endian bytes of `v`, appended at once.
-void putCode(std::string& out, unsigned code, std::uint64_t v, int bytes) {
+void putCode(ByteBuffer& out, unsigned code, std::uint64_t v, int bytes) {
     char b[9];
     b[0] = static_cast<char>(code);
     for (int k = 0; k < bytes; ++k) b[1 + k] = static_cast<char>((v >> (8 * (bytes - 1 - k))) & 0xFF);
@@ -376,15 +382,14 @@ void BinaryEncoder::putFloats(const Value& v, bool bare, bool floatContext) {
     if (!bare && !anyDouble && 2 + static_cast<std::size_t>(l) + 4 * n <= mixed) {
         putCode(m_buf, 0310u + static_cast<unsigned>(l), n, l + 1);
         // The elements straight into the buffer, big-endian.
-        const std::size_t at = m_buf.size();
-        m_buf.resize(at + 4 * n);
-        char* out = m_buf.data() + at;
+        char* out = m_buf.extend(4 * n);
         for (std::size_t k = 0; k < n; ++k) {
             std::uint32_t bits;
             std::memcpy(&bits, &v.floats[k], sizeof bits);
             if constexpr (std::endian::native == std::endian::little) bits = __builtin_bswap32(bits);
             std::memcpy(out + 4 * k, &bits, sizeof bits);
         }
+        m_buf.commit(out + 4 * n);
         return;
     }
     if (!bare) m_buf.push_back('[');

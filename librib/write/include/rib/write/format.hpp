@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The formatter behind ribfmt: a lossless Document -> canonical ASCII text.
 //
-// Entry point: formatDocument(). The output depends only on the document's tokens, the
+// Entry points: formatStream() (ribfmt: reads a DocumentReader item by item and writes to a
+// ByteSink as it goes, so memory is bounded by the largest request, not the file), and
+// formatDocument() (a whole Document to a string). Both give the same bytes. The output depends only on the document's tokens, the
 // comments' placement (own line or trailing) and where blank lines were, never on other
 // whitespace, so formatting is idempotent by construction. Token spellings are kept
 // (`1.0` stays `1.0`) unless FormatStyle::normaliseNumbers is set; binary input is printed
@@ -22,6 +24,7 @@
 #include <string_view>
 
 #include "rib/document.hpp"
+#include "rib/write/byte_sink.hpp"
 
 namespace rib {
 
@@ -48,5 +51,27 @@ struct LineRange {
 /// for one that has, the result is unspecified but still contains every token.
 std::string formatDocument(const Document& doc, const FormatStyle& style = {},
                            std::span<const LineRange> lines = {}, std::string_view source = {});
+
+/// How formatStream() runs.
+struct FormatRun {
+    std::span<const LineRange> lines;   ///< as for formatDocument (the reader's source is used)
+    /// Compare the output with the input bytes as both stream (FormatResult::changed).
+    bool compare = false;
+    /// With compare: at the first difference stop formatting and writing (the rest of the
+    /// input is still read, for its diagnostics). For --check.
+    bool stopAtChange = false;
+};
+
+struct FormatResult {
+    bool hasErrors = false;     ///< syntax errors were reported: the output is not usable
+    bool binary = false;        ///< the input had binary-encoded tokens
+    bool changed = false;       ///< with FormatRun::compare: the output differs from the input
+    bool writeFailed = false;   ///< the sink failed (its error() says why)
+};
+
+/// Formats the reader's items to `out` (may be null: compare only), in chunks of about
+/// 1 MiB. Holds one request (and one output chunk) at a time. Does not close `out`.
+FormatResult formatStream(DocumentReader& reader, ByteSink* out, const FormatStyle& style = {},
+                          const FormatRun& run = {});
 
 }  // namespace rib

@@ -20,7 +20,9 @@
 // the shortest float spelling.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -46,6 +48,69 @@ private:
     SourceManager& m_sources;
     std::vector<std::string_view> m_cache;
     std::vector<std::uint8_t> m_state;   // per file: 0 unknown, 1 cached, 2 unavailable
+};
+
+/// A growable byte buffer that, unlike std::string, never zero-fills: writers reserve room
+/// for the longest spelling (extend), print into it and keep what they wrote (commit).
+/// Copyable (an Encoder's state is copied for ribconv --split-frames).
+class ByteBuffer {
+public:
+    ByteBuffer() = default;
+    ByteBuffer(const ByteBuffer& o) { *this = o; }
+    ByteBuffer& operator=(const ByteBuffer& o) {
+        if (this != &o) {
+            m_size = 0;
+            reserve(o.m_cap);
+            if (o.m_size) std::memcpy(m_data.get(), o.m_data.get(), o.m_size);
+            m_size = o.m_size;
+        }
+        return *this;
+    }
+    ByteBuffer(ByteBuffer&&) noexcept = default;
+    ByteBuffer& operator=(ByteBuffer&&) noexcept = default;
+
+    std::size_t size() const { return m_size; }
+    bool empty() const { return m_size == 0; }
+    char* data() { return m_data.get(); }
+    const char* data() const { return m_data.get(); }
+    void clear() { m_size = 0; }
+    operator std::string_view() const { return {m_data.get(), m_size}; }
+
+    void reserve(std::size_t cap) {
+        if (cap <= m_cap) return;
+        auto fresh = std::make_unique_for_overwrite<char[]>(cap);
+        if (m_size) std::memcpy(fresh.get(), m_data.get(), m_size);
+        m_data = std::move(fresh);
+        m_cap = cap;
+    }
+    /// Room for `n` more bytes; returns where they go (the size is unchanged until commit).
+    char* extend(std::size_t n) {
+        if (m_cap - m_size < n) reserve(std::max(m_cap * 2, m_size + n));
+        return m_data.get() + m_size;
+    }
+    /// Keeps the bytes written through extend() up to `end`.
+    void commit(const char* end) { m_size = static_cast<std::size_t>(end - m_data.get()); }
+
+    void push_back(char c) {
+        if (m_size == m_cap) reserve(std::max<std::size_t>(m_cap * 2, 64));
+        m_data[m_size++] = c;
+    }
+    void append(const char* p, std::size_t n) {
+        char* d = extend(n);
+        if (n) std::memcpy(d, p, n);
+        m_size += n;
+    }
+    void append(std::string_view s) { append(s.data(), s.size()); }
+    void append(std::size_t n, char c) {
+        char* d = extend(n);
+        std::memset(d, c, n);
+        m_size += n;
+    }
+
+private:
+    std::unique_ptr<char[]> m_data;
+    std::size_t m_size = 0;
+    std::size_t m_cap = 0;
 };
 
 /// Base of the encoders: owns an output buffer that is handed to the sink in large chunks.
@@ -86,7 +151,7 @@ protected:
         if (m_buf.size() >= kFlushAt) flush();
     }
     static constexpr std::size_t kFlushAt = std::size_t{1} << 20;   // 1 MiB chunks to the sink
-    std::string m_buf;
+    ByteBuffer m_buf;
     ByteSink* m_sink;
     SourceText* m_text = nullptr;
     bool m_failed = false;
@@ -176,5 +241,6 @@ private:
 std::string shortestFloat(float f);
 /// Appends a string literal with quotes and the writer-side escapes of §1.5.
 void appendQuoted(std::string& out, std::string_view s);
+void appendQuoted(ByteBuffer& out, std::string_view s);
 
 }  // namespace rib
