@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include "import_util.hpp"
 
@@ -183,4 +185,59 @@ TEST_CASE("glTF every scene as a frame, or the chosen one; alphaMode MASK warned
     auto none = runGltf(importCorpus("two_scenes.gltf"), opt);
     CHECK(none.count(DiagCode::GltfBadReference) == 1);
     CHECK(none.lines.empty());
+}
+
+// External images are referenced by path and never read (tinygltf would read each whole
+// file): an image that exists but cannot be read converts without a loader warning, while
+// a missing image still gets tinygltf's "File not found" warning.
+TEST_CASE("glTF external images are referenced, not read", "[import][gltf]") {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / "librib_import_images";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    // One textured triangle; the buffer is embedded, the image external.
+    auto write = [&](const std::string& name, const std::string& image) {
+        std::ofstream(dir / name) << R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+                                     R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],)"
+                                     R"("materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0},"metallicFactor":0}}],)"
+                                     R"("textures":[{"source":0}],"images":[{"uri":")"
+                                  << image
+                                  << R"("}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
+                                     R"("min":[0,0,0],"max":[1,1,0]}],"bufferViews":[{"buffer":0,"byteLength":36}],)"
+                                     R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)"
+                                     R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
+    };
+    // Reading /proc/self/mem from offset 0 fails, for root too.
+    fs::create_symlink("/proc/self/mem", dir / "unreadable.png");
+    write("unreadable.gltf", "unreadable.png");
+    write("missing.gltf", "missing%20image.png");
+
+    auto r = runGltf(dir / "unreadable.gltf");
+    CHECK(r.ok);
+    CHECK(r.diagnostics.empty());
+    auto surf = r.starting("Surface ");
+    REQUIRE(surf.size() == 1);
+    CHECK(surf[0].find((dir / "unreadable.png").generic_string()) != std::string::npos);
+
+    auto m = runGltf(dir / "missing.gltf");
+    CHECK(m.ok);
+    REQUIRE(m.count(DiagCode::GltfLoaderWarning) == 2);
+    CHECK(m.diagnostics[0].message == "File not found : missing image.png");
+    surf = m.starting("Surface ");
+    REQUIRE(surf.size() == 1);
+    CHECK(surf[0].find((dir / "missing image.png").generic_string()) != std::string::npos);
+    fs::remove_all(dir);
+}
+
+// Animations are not converted: one warning, counting them, at the "animations" member,
+// although tinygltf is given the JSON without them.
+TEST_CASE("glTF animations are counted in one warning", "[import][gltf][corpus]") {
+    LIBRIB_REQUIRE_SHARED_CORPUS();
+    auto r = runGltf(rib::test::sharedCorpus() / "gltf/Fox/glTF/Fox.gltf");
+    CHECK(r.ok);
+    REQUIRE(r.count(DiagCode::GltfDropped) == 1);
+    CHECK(r.diagnostics.size() == 1);
+    CHECK(r.diagnostics[0].message == "3 animation(s) are not converted; the rest pose is written");
+    CHECK(r.diagnostics[0].range.line == 533);
+    CHECK(r.diagnostics[0].range.column == 19);
 }

@@ -141,12 +141,7 @@ TEST_CASE("rendered silhouette matches the source projection", "[import][render]
     checkSilhouette(rib::test::importCorpus("instanced_scene.gltf"), 0);
     checkSilhouette(rib::test::importCorpus("instanced_scene.gltf"), 1);
     checkSilhouette(rib::test::importCorpus("unlit_colors.gltf"), -1);
-    if (rib::test::hasSharedCorpus()) {
-        checkSilhouette(rib::test::sharedCorpus() / "gltf/Cameras/glTF/Cameras.gltf", 0);
-        checkSilhouette(rib::test::sharedCorpus() / "gltf/Cameras/glTF/Cameras.gltf", 1);
-        checkSilhouette(rib::test::sharedCorpus() / "gltf/Duck/glTF/Duck.gltf", -1);
-        checkSilhouette(rib::test::sharedCorpus() / "gltf/MultiUVTest/glTF/MultiUVTest.gltf", -1);
-    }
+    // The shared corpus, every file: render_corpus.test.cpp.
 }
 
 // A mirroring node (scale -1 1 1) keeps its single-sided triangle facing the camera: glTF

@@ -3,5 +3,4 @@
 if(TARGET rib_import AND TARGET rib_write)
   find_package(CLI11 REQUIRED)
   librib_add_tool(obj2rib SOURCES main.cpp DEPS librib::import librib::write librib::tool_common CLI11::CLI11)
-  target_include_directories(obj2rib PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../gltf2rib)
 endif()

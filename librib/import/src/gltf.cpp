@@ -10,13 +10,19 @@
 // once, in the camera transform (see emitCamera).
 #include "rib/import/gltf.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <tiny_gltf.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -50,12 +56,146 @@ bool keepImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*,
     return true;
 }
 
+// External images are referenced by path in RIB and never decoded, but tinygltf reads each
+// whole image file anyway (CesiumMilkTruck: a 427 KB PNG next to a 122 KB model). The file
+// reader therefore hands it a one-byte stand-in for exactly the files the JSON names as
+// images (and not also as buffers); every other file is read as tinygltf would.
+struct ImageFiles {
+    /// The paths tinygltf asks for (its FindFile: base directory joined with the
+    /// URI-decoded URI, then "./" + the URI).
+    std::vector<std::string> paths;
+    void add(const std::string& baseDir, const std::string& name) {
+        paths.push_back(baseDir.empty() ? name : baseDir.back() == '/' ? baseDir + name : baseDir + "/" + name);
+        paths.push_back("./" + name);
+    }
+};
+
+// tinygltf's own file callbacks open each external file twice (fopen to test, then an
+// ifstream); these use one stat and one open.
+bool fileExists(const std::string& path, void*) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode);
+}
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path) {
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat st {};
+    if (fd < 0 || ::fstat(fd, &st) != 0) {
+        if (err) *err += "File open error : " + path + " : " + std::strerror(errno) + "\n";
+        if (fd >= 0) ::close(fd);
+        return false;
+    }
+    out->resize(static_cast<std::size_t>(st.st_size));
+    std::size_t got = 0;
+    while (got < out->size()) {
+        ssize_t n = ::read(fd, out->data() + got, out->size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        got += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
+    if (got != out->size()) {
+        if (err) *err += "File read error : " + path + "\n";
+        return false;
+    }
+    return true;
+}
+
+bool readWholeFileSkippingImages(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    const auto& images = static_cast<const ImageFiles*>(user)->paths;
+    if (std::find(images.begin(), images.end(), path) != images.end()) {
+        out->assign(1, 0);
+        return true;
+    }
+    return readWholeFile(out, err, path);
+}
+
+/// Float attribute data: a view of the glTF buffer itself when the accessor already holds
+/// what RIB writes (tightly packed 32-bit floats, no sparse substitution), else decoded
+/// into its own array. Writing (mut) copies a view first.
+class Floats {
+public:
+    Floats() = default;
+    Floats(const Floats&) = delete;
+    Floats& operator=(const Floats&) = delete;
+    Floats(Floats&&) noexcept = default;   // moving the vector keeps its storage, so the view stays valid
+    Floats& operator=(Floats&&) noexcept = default;
+
+    std::size_t size() const { return m_view.size(); }
+    bool empty() const { return m_view.empty(); }
+    float operator[](std::size_t i) const { return m_view[i]; }
+    std::span<const float> span() const { return m_view; }
+    void view(std::span<const float> v) {
+        m_own.clear();
+        m_view = v;
+    }
+    /// The owned array, to be filled; call sync() after changing its size.
+    std::vector<float>& own() { return m_own; }
+    void sync() { m_view = m_own; }
+    std::vector<float>& mut() {
+        if (m_view.data() != m_own.data() || m_view.size() != m_own.size()) {
+            m_own.assign(m_view.begin(), m_view.end());
+            m_view = m_own;
+        }
+        return m_own;
+    }
+    /// Keeps the first `n` values (n <= size()).
+    void shrink(std::size_t n) {
+        if (m_view.data() == m_own.data() && !m_own.empty()) m_own.resize(n);
+        m_view = m_view.first(n);
+    }
+    void clear() {
+        m_own.clear();
+        m_view = {};
+    }
+
+private:
+    std::vector<float> m_own;
+    std::span<const float> m_view;
+};
+
 struct Geometry {
     enum Kind { Faces, Curves, Points } kind = Faces;
-    std::vector<float> P, N, st, Cs;
-    std::vector<std::int32_t> nverts, verts;
+    Floats P, N, st;
+    std::vector<float> Cs;
+    std::vector<std::int32_t> nverts;
+    /// Checked below the vertex count (< 2^31: the accessors fit their buffers), so the
+    /// same bits are valid RIB integers; TRIANGLES keep the decoded index array itself.
+    std::vector<std::uint32_t> verts;
     bool periodic = false;
 };
+
+/// A Call whose array values are views of the importer's own arrays instead of copies:
+/// `builder` resolves the request and parameter declarations (over empty arrays), then each
+/// array value is pointed at the data, which must outlive the request() call.
+class ViewCall {
+public:
+    explicit ViewCall(CallBuilder& builder)
+        : m_call(builder.call()), m_args(m_call.args.begin(), m_call.args.end()),
+          m_params(m_call.params.begin(), m_call.params.end()) {
+        m_call.args = m_args;
+        m_call.params = m_params;
+    }
+    ViewCall& arg(std::size_t i, std::span<const std::int32_t> v) {
+        m_args[i].ints = v;
+        return *this;
+    }
+    ViewCall& param(std::size_t i, std::span<const float> v) {
+        m_params[i].value.floats = v;
+        return *this;
+    }
+    void emit(RequestHandler& out) const { out.request(m_call); }
+
+private:
+    Call m_call;
+    std::vector<Value> m_args;
+    std::vector<Param> m_params;
+};
+
+std::span<const std::int32_t> asInts(const std::vector<std::uint32_t>& v) {
+    // Signed and unsigned variants of one integer type may alias.
+    return {reinterpret_cast<const std::int32_t*>(v.data()), v.size()};
+}
 
 std::string uriDecode(const std::string& s) {
     std::string out;
@@ -115,9 +255,11 @@ double normalizedComponent(const unsigned char* p, int ctype, bool normalized) {
 
 class GltfImporter {
 public:
+    /// `animations`: how many animations the file has (tinygltf may have been given the
+    /// JSON without them).
     GltfImporter(const tinygltf::Model& model, RequestHandler& out, DiagnosticEngine& diags,
-                 const JsonLocator& loc, const GltfOptions& opt, std::filesystem::path dir)
-        : m(model), m_out(out), m_diags(diags), m_loc(loc), m_opt(opt), m_dir(std::move(dir)) {}
+                 const JsonLocator& loc, const GltfOptions& opt, std::filesystem::path dir, std::size_t animations)
+        : m(model), m_out(out), m_diags(diags), m_loc(loc), m_opt(opt), m_dir(std::move(dir)), m_animations(animations) {}
 
     bool run();
 
@@ -162,6 +304,8 @@ private:
     bool accessorView(int index, const Path& where, View& v);
     template <class T>
     bool readAccessor(int index, const Path& where, std::vector<T>& out, int& comps);
+    /// readAccessor for float attributes, as a view of the buffer where that is exact.
+    bool readFloats(int index, const Path& where, Floats& out, int& comps);
     bool extract(int mesh, int prim, const std::vector<double>& weights, Geometry& g);
 
     // --- emission
@@ -183,6 +327,7 @@ private:
     ImportStats m_stats;
     std::set<std::string> m_once;
     std::map<std::pair<int, int>, int> m_objectHandles;   // (mesh, primitive) -> ObjectBegin handle
+    std::size_t m_animations = 0;
     int m_nextObject = 1;
     int m_nextLight = 1;
     float m_width = 0.01f;
@@ -506,6 +651,26 @@ bool GltfImporter::readAccessor(int index, const Path& where, std::vector<T>& ou
     return true;
 }
 
+bool GltfImporter::readFloats(int index, const Path& where, Floats& out, int& comps) {
+    View v;
+    if (!accessorView(index, where, v)) return false;
+    const auto& a = m.accessors[static_cast<std::size_t>(index)];
+    std::size_t n = v.count * static_cast<std::size_t>(v.comps);
+    // The buffer bytes are the floats RIB writes: no decoding, no copy. (The buffer is
+    // operator-new storage of bytes, in which float objects exist implicitly; glTF aligns
+    // float accessors to 4 bytes, checked anyway.)
+    if (v.ctype == TINYGLTF_COMPONENT_TYPE_FLOAT && v.base && !a.sparse.isSparse &&
+        v.stride == sizeof(float) * static_cast<std::size_t>(v.comps) &&
+        reinterpret_cast<std::uintptr_t>(v.base) % alignof(float) == 0) {
+        comps = v.comps;
+        out.view({reinterpret_cast<const float*>(v.base), n});
+        return true;
+    }
+    bool ok = readAccessor(index, where, out.own(), comps);
+    out.sync();
+    return ok;
+}
+
 bool GltfImporter::textureTransform(int material, int& texCoord, double t[6]) {
     // t = 2x3 affine (row-major) applied to (u, v, 1); identity when absent.
     t[0] = 1, t[1] = 0, t[2] = 0, t[3] = 0, t[4] = 1, t[5] = 0;
@@ -555,19 +720,20 @@ bool GltfImporter::extract(int mesh, int prim, const std::vector<double>& weight
     int comps = 0;
     Path apos = pp;
     apos.insert(apos.end(), {"attributes", "POSITION"});
-    std::vector<float> P;
-    if (!readAccessor(pos, apos, P, comps)) return false;
+    Floats P;
+    if (!readFloats(pos, apos, P, comps)) return false;
     if (comps != 3) {
         report(DiagCode::GltfInvalidValue, apos, "POSITION must be VEC3");
         return false;
     }
     std::size_t nv = P.size() / 3;
-    std::vector<float> N, uv, col;
+    Floats N, uv;
+    std::vector<float> col;
     int ncomps = 0, ccomps = 0, tcomps = 0;
     if (int a = attr("NORMAL"); a >= 0) {
         Path w = pp;
         w.insert(w.end(), {"attributes", "NORMAL"});
-        if (!readAccessor(a, w, N, ncomps) || ncomps != 3 || N.size() != P.size()) {
+        if (!readFloats(a, w, N, ncomps) || ncomps != 3 || N.size() != P.size()) {
             if (!N.empty()) report(DiagCode::GltfInvalidValue, w, "NORMAL must be VEC3 with one entry per vertex; dropped");
             N.clear();
         }
@@ -578,23 +744,25 @@ bool GltfImporter::extract(int mesh, int prim, const std::vector<double>& weight
         for (const char* name : {"POSITION", "NORMAL"}) {
             auto it = p.targets[t].find(name);
             if (it == p.targets[t].end()) continue;
-            std::vector<float>& dst = name[0] == 'P' ? P : N;
-            if (dst.empty()) continue;
+            Floats& target = name[0] == 'P' ? P : N;
+            if (target.empty()) continue;
             std::vector<float> d;
             int dc = 0;
             Path w = pp;
             w.insert(w.end(), {JsonStep("targets"), JsonStep(t), JsonStep(name)});
-            if (!readAccessor(it->second, w, d, dc) || d.size() != dst.size()) {
+            if (!readAccessor(it->second, w, d, dc) || d.size() != target.size()) {
                 if (!d.empty()) report(DiagCode::GltfInvalidValue, w, "morph target does not match the base attribute; ignored");
                 continue;
             }
+            auto& dst = target.mut();
             for (std::size_t i = 0; i < dst.size(); ++i) dst[i] += static_cast<float>(weights[t] * d[i]);
         }
     }
     if (!N.empty() && !weights.empty()) {
-        for (std::size_t i = 0; i + 2 < N.size(); i += 3) {
-            float l = std::sqrt(N[i] * N[i] + N[i + 1] * N[i + 1] + N[i + 2] * N[i + 2]);
-            if (l > 0) N[i] /= l, N[i + 1] /= l, N[i + 2] /= l;
+        auto& n = N.mut();
+        for (std::size_t i = 0; i + 2 < n.size(); i += 3) {
+            float l = std::sqrt(n[i] * n[i] + n[i + 1] * n[i + 1] + n[i + 2] * n[i + 2]);
+            if (l > 0) n[i] /= l, n[i + 1] /= l, n[i + 2] /= l;
         }
     }
     int texCoord = 0;
@@ -604,18 +772,20 @@ bool GltfImporter::extract(int mesh, int prim, const std::vector<double>& weight
     if (int a = attr(tcName.c_str()); a >= 0) {
         Path w = pp;
         w.insert(w.end(), {JsonStep("attributes"), JsonStep(std::string_view(tcName))});
-        if (!readAccessor(a, w, uv, tcomps) || tcomps != 2 || uv.size() / 2 != nv) {
+        if (!readFloats(a, w, uv, tcomps) || tcomps != 2 || uv.size() / 2 != nv) {
             if (!uv.empty()) report(DiagCode::GltfInvalidValue, w, tcName + " must be VEC2 with one entry per vertex; dropped");
             uv.clear();
         }
         // glTF's UV origin is the top-left of the image, as is RenderMan's st (RISpec 3.2
         // §7.1: t = 0 maps to the first row), so st = uv, after KHR_texture_transform.
-        if (transformed)
-            for (std::size_t i = 0; i + 1 < uv.size(); i += 2) {
-                double u = uv[i], v = uv[i + 1];
-                uv[i] = static_cast<float>(tt[0] * u + tt[1] * v + tt[2]);
-                uv[i + 1] = static_cast<float>(tt[3] * u + tt[4] * v + tt[5]);
+        if (transformed && !uv.empty()) {
+            auto& t = uv.mut();
+            for (std::size_t i = 0; i + 1 < t.size(); i += 2) {
+                double u = t[i], v = t[i + 1];
+                t[i] = static_cast<float>(tt[0] * u + tt[1] * v + tt[2]);
+                t[i + 1] = static_cast<float>(tt[3] * u + tt[4] * v + tt[5]);
             }
+        }
     }
     if (int a = attr("COLOR_0"); a >= 0) {
         Path w = pp;
@@ -677,18 +847,20 @@ bool GltfImporter::extract(int mesh, int prim, const std::vector<double>& weight
     int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
     auto pushTri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         g.nverts.push_back(3);
-        g.verts.push_back(static_cast<std::int32_t>(a));
-        g.verts.push_back(static_cast<std::int32_t>(b));
-        g.verts.push_back(static_cast<std::int32_t>(c));
+        g.verts.insert(g.verts.end(), {a, b, c});
     };
     switch (mode) {
     case TINYGLTF_MODE_TRIANGLES:
         if (idx.size() % 3)
             report(DiagCode::GltfInvalidValue, pp, "TRIANGLES with " + std::to_string(idx.size()) +
                                                        " vertices (not a multiple of 3); the last ones are ignored");
-        for (std::size_t i = 0; i + 2 < idx.size(); i += 3) pushTri(idx[i], idx[i + 1], idx[i + 2]);
+        // The index array is the vertex list as it stands.
+        idx.resize(idx.size() - idx.size() % 3);
+        g.nverts.assign(idx.size() / 3, 3);
+        g.verts = std::move(idx);
         break;
     case TINYGLTF_MODE_TRIANGLE_STRIP:
+        g.verts.reserve(idx.size() > 2 ? (idx.size() - 2) * 3 : 0);
         // Triangle i = (i, i + 1 + i%2, i + 2 - i%2): keeps every triangle's winding.
         for (std::size_t i = 0; i + 2 < idx.size(); ++i)
             pushTri(idx[i], idx[i + 1 + (i % 2)], idx[i + 2 - (i % 2)]);
@@ -719,11 +891,13 @@ bool GltfImporter::extract(int mesh, int prim, const std::vector<double>& weight
                 g.periodic = mode == TINYGLTF_MODE_LINE_LOOP;
             }
         }
-        g.P.reserve(order.size() * 3);
+        auto& gp = g.P.own();
+        gp.reserve(order.size() * 3);
         for (auto i : order) {
-            g.P.insert(g.P.end(), {P[i * 3], P[i * 3 + 1], P[i * 3 + 2]});
+            gp.insert(gp.end(), {P[i * 3], P[i * 3 + 1], P[i * 3 + 2]});
             if (!col.empty()) g.Cs.insert(g.Cs.end(), {col[i * 3], col[i * 3 + 1], col[i * 3 + 2]});
         }
+        g.P.sync();
         return !g.P.empty();
     }
     default:
@@ -734,9 +908,9 @@ bool GltfImporter::extract(int mesh, int prim, const std::vector<double>& weight
     if (g.nverts.empty()) return false;
     // Vertex-class counts are max(index) + 1 (§6.2): drop unreferenced trailing vertices.
     std::size_t used = static_cast<std::size_t>(*std::max_element(g.verts.begin(), g.verts.end())) + 1;
-    P.resize(used * 3);
-    if (!N.empty()) N.resize(used * 3);
-    if (!uv.empty()) uv.resize(used * 2);
+    P.shrink(used * 3);
+    if (!N.empty()) N.shrink(used * 3);
+    if (!uv.empty()) uv.shrink(used * 2);
     if (!col.empty()) col.resize(used * 3);
     g.P = std::move(P);
     g.N = std::move(N);
@@ -850,31 +1024,44 @@ CameraDesc GltfImporter::camera(int camIndex, const Mat4& world) {
 
 void GltfImporter::emitGeometry(const Geometry& g) {
     ++m_stats.primitives;
+    // The arrays are handed over as views (ViewCall): a mesh is never copied into the Call.
+    const std::span<const float> none;
     if (g.kind == Geometry::Faces) {
         CallBuilder b(RequestId::PointsPolygons);
-        b.ints(std::span<const std::int32_t>(g.nverts)).ints(std::span<const std::int32_t>(g.verts));
-        b.param("P", std::span<const float>(g.P));
-        if (!g.N.empty()) b.param("N", std::span<const float>(g.N));
-        if (!g.st.empty()) b.param("st", std::span<const float>(g.st));
-        if (!g.Cs.empty()) b.param("Cs", std::span<const float>(g.Cs));
-        b.emit(m_out);
+        b.ints(std::span<const std::int32_t>()).ints(std::span<const std::int32_t>()).param("P", none);
+        if (!g.N.empty()) b.param("N", none);
+        if (!g.st.empty()) b.param("st", none);
+        if (!g.Cs.empty()) b.param("Cs", none);
+        ViewCall c(b);
+        c.arg(0, g.nverts).arg(1, asInts(g.verts)).param(0, g.P.span());
+        std::size_t k = 1;
+        if (!g.N.empty()) c.param(k++, g.N.span());
+        if (!g.st.empty()) c.param(k++, g.st.span());
+        if (!g.Cs.empty()) c.param(k++, g.Cs);
+        c.emit(m_out);
         m_stats.vertices += g.P.size() / 3;
         m_stats.faces += g.nverts.size();
         return;
     }
     if (g.kind == Geometry::Curves) {
         CallBuilder b(RequestId::Curves);
-        b.string("linear").ints(std::span<const std::int32_t>(g.nverts)).string(g.periodic ? "periodic" : "nonperiodic");
-        b.param("P", std::span<const float>(g.P)).param("constantwidth", {m_width});
-        if (!g.Cs.empty()) b.param("Cs", std::span<const float>(g.Cs));
-        b.emit(m_out);
+        b.string("linear").ints(std::span<const std::int32_t>()).string(g.periodic ? "periodic" : "nonperiodic");
+        b.param("P", none).param("constantwidth", {m_width});
+        if (!g.Cs.empty()) b.param("Cs", none);
+        ViewCall c(b);
+        c.arg(1, g.nverts).param(0, g.P.span());
+        if (!g.Cs.empty()) c.param(2, g.Cs);
+        c.emit(m_out);
         m_stats.curves += g.nverts.size();
         return;
     }
     CallBuilder b(RequestId::Points);
-    b.param("P", std::span<const float>(g.P)).param("constantwidth", {m_width});
-    if (!g.Cs.empty()) b.param("Cs", std::span<const float>(g.Cs));
-    b.emit(m_out);
+    b.param("P", none).param("constantwidth", {m_width});
+    if (!g.Cs.empty()) b.param("Cs", none);
+    ViewCall c(b);
+    c.param(0, g.P.span());
+    if (!g.Cs.empty()) c.param(2, g.Cs);
+    c.emit(m_out);
     m_stats.points += g.P.size() / 3;
 }
 
@@ -1078,9 +1265,9 @@ bool GltfImporter::run() {
             if (!isChild[i]) roots.push_back(static_cast<int>(i));
         scenes.emplace_back(-1, roots);
     }
-    if (!m.animations.empty())
+    if (m_animations > 0)
         report(DiagCode::GltfDropped, {"animations"},
-               std::to_string(m.animations.size()) + " animation(s) are not converted; the rest pose is written");
+               std::to_string(m_animations) + " animation(s) are not converted; the rest pose is written");
 
     std::vector<SceneInfo> infos(scenes.size());
     bool ok = true;
@@ -1158,7 +1345,8 @@ bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandle
     JsonLocator loc(*id, json, base, glb);
     // Required extensions are checked before tinygltf loads the file: a Draco-compressed
     // asset fails inside tinygltf with an accessor error that would hide the real cause.
-    {
+    // (Only when the key is in the text at all: the scan skips over every other member.)
+    if (json.find("extensionsRequired") != std::string_view::npos) {
         auto required = loc.stringArray({"extensionsRequired"});
         bool refused = false;
         for (std::size_t i = 0; i < required.size(); ++i) {
@@ -1177,8 +1365,34 @@ bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandle
     tinygltf::Model model;
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&keepImageUndecoded, nullptr);
-    std::string err, warn;
     std::string dir = baseDir.string();
+    ImageFiles images;
+    {
+        std::vector<std::string> buffers;
+        for (const auto& u : loc.memberStrings({"buffers"}, "uri"))
+            if (u && u->rfind("data:", 0) != 0) buffers.push_back(uriDecode(std::string(*u)));
+        for (const auto& u : loc.memberStrings({"images"}, "uri")) {
+            // Raw JSON text: a URI with escapes in it is simply read.
+            if (!u || u->empty() || u->rfind("data:", 0) == 0 || u->find('\\') != std::string_view::npos) continue;
+            std::string name = uriDecode(std::string(*u));
+            if (std::find(buffers.begin(), buffers.end(), name) == buffers.end()) images.add(dir, name);
+        }
+    }
+    loader.SetFsCallbacks({&fileExists, &tinygltf::ExpandFilePath, &readWholeFileSkippingImages,
+                           &tinygltf::WriteWholeFile, &images});
+    // Animations are not converted (one warning, counted here): tinygltf is given the JSON
+    // with an empty "animations" array, so it neither parses nor keeps them (a third of
+    // Fox's JSON). A .glb keeps its JSON as it is (rewriting it would copy the binary chunk).
+    std::size_t animations = 0;
+    std::string trimmed;
+    if (!glb)
+        if (auto r = loc.topLevelValue("animations"); r && json[r->first] == '[') {
+            animations = loc.arraySize({"animations"});
+            trimmed.reserve(json.size() - (r->second - r->first) + 2);
+            trimmed.append(json.substr(0, r->first)).append("[]").append(json.substr(r->second));
+            data = trimmed;
+        }
+    std::string err, warn;
     if (data.size() > 0xFFFFFFFFu) {
         diags.report(DiagCode::GltfLoadFailed, loc.file(), "file larger than 4 GiB");
         return false;
@@ -1186,6 +1400,7 @@ bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandle
     bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(data.data()),
                                                 static_cast<unsigned int>(data.size()), dir)
                   : loader.LoadASCIIFromString(&model, &err, &warn, data.data(), static_cast<unsigned int>(data.size()), dir);
+    std::string().swap(trimmed);   // the geometry can reuse its memory
     for (const auto& w : splitLines(warn)) diags.report(DiagCode::GltfLoaderWarning, loc.file(), w);
     if (!ok) {
         auto lines = splitLines(err);
@@ -1201,7 +1416,7 @@ bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandle
         diags.report(std::move(d));
         return false;
     }
-    GltfImporter imp(model, out, diags, loc, options, baseDir);
+    GltfImporter imp(model, out, diags, loc, options, baseDir, std::max(animations, model.animations.size()));
     return imp.run();
 }
 

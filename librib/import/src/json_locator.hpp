@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <optional>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -36,14 +38,28 @@ public:
     /// The string elements of the array at `path` (raw, escapes not decoded), e.g. to read
     /// "extensionsRequired" before a loader that might fail on what those extensions change.
     std::vector<std::string_view> stringArray(const std::vector<JsonStep>& path) const;
+    /// For each element of the array at `path`, its member `key` when that is a string
+    /// (raw, escapes not decoded), else nullopt; e.g. every images[i].uri in one pass.
+    std::vector<std::optional<std::string_view>> memberStrings(const std::vector<JsonStep>& path,
+                                                               std::string_view key) const;
+
+    /// The number of elements of the array at `path` (0 if there is none).
+    std::size_t arraySize(const std::vector<JsonStep>& path) const;
+    /// The top-level member `key`'s value as [begin, end) offsets in the JSON text, or
+    /// nullopt.
+    std::optional<std::pair<std::size_t, std::size_t>> topLevelValue(std::string_view key) const;
 
 private:
     SourceRange rangeOf(std::size_t begin, std::size_t end) const;
+    /// step() for path element `depth`, through the top-level index for depth 0.
+    std::size_t stepFrom(std::size_t p, std::size_t depth, const JsonStep& st) const;
     FileId m_file = kNoFile;
     std::string_view m_json;
     std::uint64_t m_base = 0;
     bool m_binary = false;
-    std::vector<std::size_t> m_lineStarts;
+    mutable std::vector<std::size_t> m_lineStarts;   ///< filled on first use
+    mutable std::vector<std::pair<std::string_view, std::size_t>> m_top;   ///< top-level members
+    mutable bool m_topIndexed = false;
 };
 
 }  // namespace rib::import::detail
