@@ -17,9 +17,6 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "rib/lexer.hpp"
 
@@ -622,213 +619,24 @@ struct DocumentReader::Impl {
         item.spellings = spellings;
     }
 
-    /// Resident source bytes from `pos` on (the lexer's window; probed, it has no accessor).
-    std::string_view residentFrom(std::uint64_t pos) const {
-        std::uint64_t lo = 0, hi = 4096;
-        while (!lexer.bytes(pos, pos + hi).empty()) {
-            lo = hi;
-            if (hi > (std::uint64_t{1} << 40)) break;
-            hi *= 2;
-        }
-        while (hi - lo > 1) {   // lo is resident, hi is not
-            const std::uint64_t mid = lo + (hi - lo) / 2;
-            if (lexer.bytes(pos, pos + mid).empty()) hi = mid;
-            else lo = mid;
-        }
-        return lexer.bytes(pos, pos + lo);
-    }
-
-    /// Splits `text` (from source offset `start`, on line `line`) into whitespace-separated
-    /// number tokens, appended to `tokens` with their lines in `runLines`, up to the first
-    /// byte that is neither (returned: its index, or text.size()). Sixteen bytes at a time.
-    std::size_t splitNumbers(std::string_view text, std::uint64_t start, std::uint32_t line) {
-        static constexpr std::uint8_t kSpace = 1, kNumber = 2, kReal = 4, kBreak = 8;
-        static constexpr auto classes = [] {
-            std::array<std::uint8_t, 256> c{};
-            for (unsigned char w : {' ', '\t', '\f', '\v'}) c[w] = kSpace;
-            c['\n'] = c['\r'] = kSpace | kBreak;
-            for (unsigned char n : {'+', '-'}) c[n] = kNumber;
-            for (unsigned char n : {'.', 'e', 'E'}) c[n] = kNumber | kReal;
-            for (int d = '0'; d <= '9'; ++d) c[static_cast<unsigned char>(d)] = kNumber;
-            return c;
-        }();
-        const auto* b = reinterpret_cast<const unsigned char*>(text.data());
-        const std::size_t n = text.size();
-        std::size_t i = 0;
-        std::uint32_t nl = 0;
-        ItemToken* out = tokens.reserveMore(40);
-        auto emit = [&](std::size_t from, std::size_t to, bool real) {
-            if (nl) {   // a line break before this token: where its line starts
-                lineMarks.push_back({static_cast<std::uint32_t>(out - tokens.data()), line});
-            }
-            *out++ = ItemToken{start + from, static_cast<std::uint32_t>(to - from),
-                               real ? SyntaxKind::Real : SyntaxKind::Integer, 0,
-                               static_cast<std::uint16_t>(std::min<std::uint32_t>(nl, 0xFFFF))};
-            nl = 0;
-        };
-        // Commits what was written and makes room for the next block's tokens.
-        auto room = [&]() {
-            tokens.commit(out);
-            out = tokens.reserveMore(40);   // a 64-byte block ends at most 32 tokens
-        };
-#if defined(__SSE2__)
-        // Blocks of 64 bytes: masks of whitespace, number bytes, `.eE` and LF; token starts
-        // and ends from the number mask's edges, paired in order. A CR or any other byte
-        // ends the block loop there (the scalar loop below goes on from it).
-        bool inToken = false;    // a token runs on from the previous block
-        std::size_t tokStart = 0;
-        bool tokReal = false;
-        auto mask16 = [](const unsigned char* q, std::uint64_t& space, std::uint64_t& num, std::uint64_t& real,
-                         std::uint64_t& lf, int shift) {
-            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(q));
-            const __m128i sp = _mm_or_si128(
-                _mm_cmpeq_epi8(v, _mm_set1_epi8(' ')),
-                _mm_and_si128(_mm_cmpgt_epi8(v, _mm_set1_epi8(8)), _mm_cmplt_epi8(v, _mm_set1_epi8(13))));   // \t \n \v \f
-            const __m128i digit = _mm_and_si128(_mm_cmpgt_epi8(v, _mm_set1_epi8('0' - 1)),
-                                                _mm_cmplt_epi8(v, _mm_set1_epi8('9' + 1)));
-            const __m128i re = _mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8('.')),
-                                            _mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8('e')),
-                                                         _mm_cmpeq_epi8(v, _mm_set1_epi8('E'))));
-            const __m128i sign = _mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8('+')), _mm_cmpeq_epi8(v, _mm_set1_epi8('-')));
-            space |= std::uint64_t(static_cast<unsigned>(_mm_movemask_epi8(sp))) << shift;
-            num |= std::uint64_t(static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(_mm_or_si128(digit, re), sign))))
-                   << shift;
-            real |= std::uint64_t(static_cast<unsigned>(_mm_movemask_epi8(re))) << shift;
-            lf |= std::uint64_t(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8('\n')))))
-                  << shift;
-        };
-        // Bits [from, to) of a 64-bit mask (0 <= from <= to <= 64).
-        auto range = [](unsigned from, unsigned to) -> std::uint64_t {
-            if (from >= 64) return 0;
-            const std::uint64_t hi = to >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << to) - 1;
-            return hi & ~((std::uint64_t{1} << from) - 1);
-        };
-        auto breaksIn = [&](std::uint64_t lf, unsigned from, unsigned to) {
-            if (const std::uint64_t m = lf & range(from, to)) {
-                const auto k = static_cast<std::uint32_t>(std::popcount(m));
-                nl += k;
-                line += k;
-            }
-        };
-        while (i + 64 <= n) {
-            room();
-            std::uint64_t space = 0, num = 0, real = 0, lf = 0;
-            mask16(b + i, space, num, real, lf, 0);
-            mask16(b + i + 16, space, num, real, lf, 16);
-            mask16(b + i + 32, space, num, real, lf, 32);
-            mask16(b + i + 48, space, num, real, lf, 48);
-            const std::uint64_t other = ~(space | num);
-            const unsigned limit = other ? static_cast<unsigned>(std::countr_zero(other)) : 64;
-            const std::uint64_t valid = range(0, limit);
-            num &= valid;
-            lf &= valid;
-            // A token's first byte follows a non-number byte; its last byte precedes one. A
-            // token reaching the block's end ends there only if the next byte is no number
-            // byte (or the text ends, or the block stops at another byte).
-            const bool nextNum = limit == 64 && i + 64 < n && (classes[b[i + 64]] & kNumber);
-            std::uint64_t starts = num & ~((num << 1) | (inToken ? 1u : 0u));
-            std::uint64_t ends = num & ~((num >> 1) | (nextNum ? std::uint64_t{1} << 63 : 0));
-            unsigned prev = 0;   // first bit after the last token end (whitespace starts here)
-            if (inToken) {
-                if (!ends && limit == 64) {   // the token spans the whole block
-                    tokReal |= (real & valid) != 0;
-                    i += 64;
-                    continue;
-                }
-                const auto k = static_cast<unsigned>(std::countr_zero(ends));
-                ends &= ends - 1;
-                tokReal |= (real & range(0, k + 1)) != 0;
-                emit(tokStart, i + k + 1, tokReal);
-                inToken = false;
-                prev = k + 1;
-            }
-            while (starts) {
-                const auto st = static_cast<unsigned>(std::countr_zero(starts));
-                starts &= starts - 1;
-                breaksIn(lf, prev, st);
-                if (!ends) {   // runs into the next block
-                    inToken = true;
-                    tokStart = i + st;
-                    tokReal = (real & range(st, 64)) != 0;
-                    prev = 64;
-                    break;
-                }
-                const auto k = static_cast<unsigned>(std::countr_zero(ends));
-                ends &= ends - 1;
-                emit(i + st, i + k + 1, (real & range(st, k + 1)) != 0);
-                prev = k + 1;
-            }
-            if (!inToken) breaksIn(lf, prev, limit);
-            if (limit < 64) {   // a CR or another byte: the scalar loop takes it from here
-                i += limit;
-                break;
-            }
-            i += 64;
-        }
-        if (inToken) {   // finish the open token in the scalar loop
-            room();
-            while (i < n && (classes[b[i]] & kNumber)) tokReal |= (classes[b[i++]] & kReal) != 0;
-            emit(tokStart, i, tokReal);
-        }
-#endif
-        for (;;) {
-            room();
-            while (i < n && (classes[b[i]] & kSpace)) {
-                if ((classes[b[i]] & kBreak) && (b[i] == '\n' || i + 1 >= n || b[i + 1] != '\n')) {
-                    ++line;
-                    ++nl;
-                }
-                ++i;
-            }
-            if (i >= n || !(classes[b[i]] & kNumber)) break;
-            const std::size_t t = i;
-            bool real = false;
-            while (i < n && (classes[b[i]] & kNumber)) real |= (classes[b[i++]] & kReal) != 0;
-            emit(t, i, real);
+    /// Inside an array of numbers: takes the plain ASCII numbers that follow with the
+    /// lexer's numberRun (several times cheaper than one next() each), which also says where
+    /// each one is. Returns false if it took nothing.
+    bool numberRun() {
+        runFloats.clear();
+        const Lexer::NumberRun r = lexer.numberRun(runFloats, runInts, false, runSpans);
+        if (r.count == 0) return false;
+        ItemToken* out = tokens.reserveMore(r.count);
+        for (std::uint32_t k = 0; k < r.count; ++k) {
+            const Lexer::NumberSpan& n = runSpans[k];
+            *out++ = ItemToken{n.begin, n.size, n.real ? SyntaxKind::Real : SyntaxKind::Integer, 0,
+                               static_cast<std::uint16_t>(std::min<std::uint32_t>(n.newlinesBefore, 0xFFFF))};
         }
         tokens.commit(out);
-        return i;
-    }
-
-    /// Inside an array of numbers: takes the plain ASCII numbers that follow with the
-    /// lexer's numberRun (several times cheaper than one next() each) and finds their bytes
-    /// by splitting the same text at whitespace. Returns false if it took nothing.
-    bool numberRun() {
-        const std::uint64_t start = lexer.offset();
-        const std::string_view text = residentFrom(start);
-        if (text.size() < 64) return false;
-        // The tokens are appended speculatively and cut to what numberRun takes. A binary
-        // number after them would be taken too, and its spelling is not in the text: then
-        // everything is left to next().
-        const std::size_t before = tokens.size();
-        const std::uint32_t firstLine = lexer.line();
-        lineMarks.clear();
-        const std::size_t stopAt = splitNumbers(text, start, firstLine);
-        const auto c = static_cast<unsigned char>(stopAt < text.size() ? text[stopAt] : 0);
-        if (tokens.size() == before || (c >= 0200 && c <= 0217) || c == 0244) {
-            // Splitting again after each next() would be quadratic: not in this array again.
-            if (tokens.size() != before) runOff = true;
-            tokens.resize(before);
-            return false;
-        }
-        runFloats.clear();
-        const Lexer::NumberRun r = lexer.numberRun(runFloats, runInts, false);
-        // The numbers taken are the first tokens, ending where the lexer stopped.
-        const std::uint64_t stop = lexer.offset();
-        std::size_t taken = 0;
-        const std::size_t split = tokens.size() - before;
-        while (taken < split && tokens[before + taken].offset + tokens[before + taken].size <= stop) ++taken;
-        tokens.resize(before + taken);
-        // Stopped inside the text (a number numberRun leaves to next(), say out of range), not
-        // at the window's end: the rest of this array goes token by token (else quadratic).
-        if (taken < split && start + text.size() - stop > 256) runOff = true;
-        if (r.count == 0 || taken == 0) return false;
-        grouper.feedNumbers(static_cast<std::uint32_t>(taken), static_cast<std::uint32_t>(tokens.size() - 1));
-        lastValueEnd = tokens.back().offset + tokens.back().size;
-        lastValueLine = firstLine;
-        const std::size_t lastIndex = tokens.size() - 1;
-        for (const auto& [index, line] : lineMarks)
-            if (index <= lastIndex) lastValueLine = line;
+        grouper.feedNumbers(r.count, static_cast<std::uint32_t>(tokens.size() - 1));
+        const Lexer::NumberSpan& last = runSpans[r.count - 1];
+        lastValueEnd = last.begin + last.size;
+        lastValueLine = last.line;
         if (!tail.empty()) tail.clear();
         return true;
     }
@@ -868,8 +676,7 @@ struct DocumentReader::Impl {
                     lastValueEnd = t.end;
                     lastValueLine = t.line;
                     if (!tail.empty()) tail.clear();   // the comments before it are inside the request
-                    if (t.kind == TokenKind::ArrayBegin) runOff = false;
-                    if (!t.binary && !runOff && grouper.inNumericArray()) numberRun();
+                    if (!t.binary && grouper.inNumericArray()) numberRun();
                     break;
                 case Grouper::Role::Lone: ready.push_back(makeItem(first, last + 1, pos(), pos())); break;
                 case Grouper::Role::Request:
@@ -901,10 +708,9 @@ struct DocumentReader::Impl {
     TokenBuffer tokens;
     std::string spellings;
     std::vector<float> floats;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> lineMarks;   // numberRun: (token, line) at breaks
     std::vector<float> runFloats;     // numberRun's values (unused)
-    bool runOff = false;              // numberRun is off for the rest of the current array
     std::vector<std::int32_t> runInts;
+    std::vector<Lexer::NumberSpan> runSpans;   // where numberRun's numbers are (count: its result)
     std::vector<Pos> tail;            // tokens after the open request's last value
     Pos namePos;                      // the open request's name
     std::uint64_t lastValueEnd = 0;   // and its last value

@@ -731,7 +731,9 @@ struct BlockMasks {
 // number's load). A token of the block that is not a plain decimal (a bracket, an exponent,
 // a long or glued token) leaves it to the number-at-a-time loop below.
 
-Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive) {
+template <bool kSpans>
+Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+                                   std::vector<NumberSpan>* spans) {
     NumberRun run;
     const char* q = m_data + (m_pos - m_base);
     const char* const end = m_data + m_size;
@@ -749,10 +751,27 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
     float* flimit = fout;
     std::int32_t* iout = intsActive ? ints.data() + ni : nullptr;
     bool takeInts = intsActive;
+    // Spans are written the same way (only in the document's instantiation).
+    NumberSpan* sout = nullptr;
+    NumberSpan* slimit = nullptr;
+    [[maybe_unused]] auto growSpans = [&]() {
+        const std::size_t used = static_cast<std::size_t>(sout - spans->data());
+        spans->resize(std::max(spans->size() * 2, used + kChunk));
+        sout = spans->data() + used;
+        slimit = spans->data() + spans->size();
+    };
+    if constexpr (kSpans) {
+        sout = spans->data();
+        slimit = sout + spans->size();
+    }
     std::uint32_t line = m_line;
     std::uint64_t lineStart = m_lineStart;
     Token t;
     for (;;) {
+        if constexpr (kSpans) {
+            // Bounded runs keep the caller's span buffer small; it calls again.
+            if (run.count >= 4096) break;
+        }
 #if defined(__SSE2__)
         if (end - q >= 64 + 48 && q - m_data >= 16 && static_cast<unsigned char>(*q) < 0200) {
             if (flimit - fout < 32) {   // a block holds at most 32 numbers
@@ -763,11 +782,19 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
                 flimit = floats.data() + floats.size();
                 if (intsActive) iout = ints.data() + ni;
             }
+            if constexpr (kSpans) {
+                if (slimit - sout < 32) growSpans();
+            }
             const BlockMasks mask = blockMasks(q);
+            // Line breaks: LFs, and CRs not followed by an LF.
+            const std::uint64_t crlf = (mask.lf >> 1) | (std::uint64_t{q[64] == '\n'} << 63);
+            const std::uint64_t blockBreaks = mask.lf | (mask.cr & ~crlf);
             // q is always a token boundary: byte 0 starts a token unless it is whitespace.
             std::uint64_t starts = ~mask.space & ((mask.space << 1) | 1u);
             const char* consumed = q;
             bool leave = false;
+            [[maybe_unused]] std::uint32_t spanLine = line;
+            [[maybe_unused]] unsigned spanFrom = 0;   // first byte after the last number taken
             while (starts) {
                 const unsigned i = static_cast<unsigned>(std::countr_zero(starts));
                 const std::uint64_t after = mask.space >> i;
@@ -786,16 +813,27 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
                     *iout++ = sn.i;
                 }
                 ++run.count;
+                if constexpr (kSpans) {
+                    std::uint32_t newlines = 0;
+                    if (blockBreaks) {
+                        const std::uint64_t gap =
+                            blockBreaks & ((std::uint64_t{1} << i) - 1) & ~((std::uint64_t{1} << spanFrom) - 1);
+                        if (gap) newlines = static_cast<std::uint32_t>(std::popcount(gap));
+                        spanLine += newlines;
+                        spanFrom = static_cast<unsigned>(sn.end - q);   // < 64: whitespace follows in the block
+                    }
+                    *sout++ = {m_base + static_cast<std::uint64_t>(p - m_data), static_cast<std::uint32_t>(sn.end - p),
+                               spanLine, newlines, sn.real};
+                }
                 consumed = sn.end;
                 starts &= starts - 1;
             }
             const bool progressed = consumed != q;
             if (progressed) {
-                // Line breaks in the whitespace taken: LFs, and CRs not followed by an LF.
+                // Line breaks in the whitespace taken.
                 const unsigned n = static_cast<unsigned>(consumed - q);   // 1..64
                 const std::uint64_t taken = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
-                const std::uint64_t crlf = (mask.lf >> 1) | (std::uint64_t{q[64] == '\n'} << 63);
-                const std::uint64_t breaks = (mask.lf | (mask.cr & ~crlf)) & taken;
+                const std::uint64_t breaks = blockBreaks & taken;
                 if (breaks) {
                     line += static_cast<std::uint32_t>(std::popcount(breaks));
                     lineStart = m_base + static_cast<std::uint64_t>(q - m_data) + 64 -
@@ -831,6 +869,7 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
             if (intsActive) iout = ints.data() + ni;
         }
         if (lead >= 0200) {
+            if constexpr (kSpans) break;   // a binary number has no spelling in the text: next() takes it
             // Binary integers (0200-0203), fixed point (0204-0217) and floats (0244), decoded
             // exactly as scanBinary does, in a loop of their own: binary arrays have no
             // whitespace. At least 8 bytes remain for each, so no operand is cut.
@@ -887,6 +926,11 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
             } else if (takeInts) {
                 *iout++ = sn.i;
             }
+            if constexpr (kSpans) {
+                if (sout == slimit) growSpans();
+                *sout++ = {m_base + static_cast<std::uint64_t>(w - m_data), static_cast<std::uint32_t>(sn.end - w), l,
+                           l - line, sn.real};
+            }
             q = sn.end;
             line = l;
             lineStart = ls;
@@ -905,6 +949,10 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
         } else if (takeInts) {
             *iout++ = t.i;
         }
+        if constexpr (kSpans) {
+            if (sout == slimit) growSpans();
+            *sout++ = {m_pos, static_cast<std::uint32_t>(t.end - m_pos), l, l - line, t.kind == TokenKind::Real};
+        }
         q = m_data + (t.end - m_base);
         line = l;
         lineStart = ls;
@@ -915,8 +963,18 @@ Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::i
     m_line = line;
     m_lineStart = lineStart;
     floats.resize(static_cast<std::size_t>(fout - floats.data()));
+
     if (intsActive) ints.resize(static_cast<std::size_t>(iout - ints.data()));
     return run;
+}
+
+Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive) {
+    return runNumbers<false>(floats, ints, intsActive, nullptr);
+}
+
+Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+                                  std::vector<NumberSpan>& spans) {
+    return runNumbers<true>(floats, ints, intsActive, &spans);
 }
 
 

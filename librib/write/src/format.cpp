@@ -370,7 +370,7 @@ void Formatter::trackDeclare() {
     if (spec) m_decls.declare(name, *spec, SourceRange{});
 }
 
-void Formatter::putElement(std::uint32_t k, bool space) {
+[[gnu::always_inline]] inline void Formatter::putElement(std::uint32_t k, bool space) {
     // Elements whose source bytes already read `a b` are copied as one run per line: the
     // next element extends the run when one space separates it from the previous one.
     const ItemToken& t = m_tokens[k];

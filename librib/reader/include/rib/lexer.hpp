@@ -98,6 +98,26 @@ public:
     };
     NumberRun numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive);
 
+    /// Where a number taken by numberRun is, for the lossless document (which keeps
+    /// spellings, not values).
+    /// (Trivial, so that numberRun grows its output without constructing elements.)
+    struct NumberSpan {
+        std::uint64_t begin;            ///< absolute offset of the first byte
+        std::uint32_t size;             ///< bytes of its spelling
+        std::uint32_t line;             ///< 1-based line
+        std::uint32_t newlinesBefore;   ///< line breaks since the previous token
+        bool real;                      ///< a real (else an integer)
+    };
+    /// numberRun that also writes the span of each number it takes to spans[0, count): the
+    /// vector is only ever grown (so a reused one costs no construction), its size is not the
+    /// count. It takes only ASCII numbers (a binary number has no spelling in the text;
+    /// next() returns it), and about 4096 at most per call.
+    NumberRun numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+                        std::vector<NumberSpan>& spans);
+
+    /// One past the last resident byte of the window (absolute offset).
+    std::uint64_t windowEnd() const { return m_base + m_size; }
+
     /// Bytes before `offset` may be released (and the window may move) on later reads.
     void setKeepFrom(std::uint64_t offset);
     std::uint64_t keepFrom() const { return m_keepFrom; }
@@ -128,6 +148,9 @@ public:
 
 private:
     enum class Scan : std::uint8_t { Done, NeedMore, Skip };
+    template <bool kSpans>
+    NumberRun runNumbers(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+                         std::vector<NumberSpan>* spans);
     bool refill();
     void syncWindow();
     Scan scanNumber(const char* p, const char* end, Token& t);
