@@ -23,16 +23,15 @@
 #include "bvh.hpp"
 #include "math.hpp"
 #include "scene_data.hpp"
-#include "triangle.hpp"
+#include "trace.hpp"
 
 namespace {
 
-using rib::render::detail::Bvh;
-using rib::render::detail::BvhNode;
+using rib::render::detail::Hit;
 using rib::render::detail::Mesh;
 using rib::render::detail::Pcg32;
 using rib::render::detail::PrimRef;
-using rib::render::detail::TriRay;
+using rib::render::detail::SceneData;
 using rib::render::detail::Vec3;
 
 // Thread CPU time: the machine is shared, so wall time measures the other jobs too, and
@@ -167,125 +166,18 @@ struct Result {
     double cpu = 0;                    // best of the repeats, seconds
 };
 
-// The renderer's closestHit (render.cpp, anonymous namespace there) restricted to what a
-// mesh-only scene executes: the same stack, box test, watertight kernel and order. The
-// quadric branch is kept as the same per-primitive test, never taken here.
-bool libribClosest(const Bvh& bvh, const Mesh& m, const Vec3& o, const Vec3& d, double tmin, double tmax, double& tHit,
-                   std::uint32_t& primHit) {
-    if (bvh.nodes.empty()) return false;
-    const Vec3 inv{1.0 / d.x, 1.0 / d.y, 1.0 / d.z};
-    TriRay tr;
-    tr.setup(d);
-    std::uint32_t stack[128];
-    int sp = 0;
-    stack[sp++] = 0;
-    bool found = false;
-    double best = tmax;
-    while (sp > 0) {
-        const BvhNode& node = bvh.nodes[stack[--sp]];
-        if (!rib::render::detail::hitBox(node.lo, node.hi, o, inv, tmin, best)) continue;
-        if (node.count == 0) {
-            const auto self = static_cast<std::uint32_t>(&node - bvh.nodes.data());
-            if (sp + 2 > 128) continue;
-            stack[sp++] = node.first;
-            stack[sp++] = self + 1;
-            continue;
-        }
-        for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-            const PrimRef& ref = bvh.prims[i];
-            if (ref.geom == PrimRef::kQuadricGeom) continue;
-            const std::uint32_t* tri = &m.tri[std::size_t{ref.index} * 3];
-            double t = 0, u = 0, v = 0;
-            if (rib::render::detail::intersectTriangle(tr, o, m.P[tri[0]], m.P[tri[1]], m.P[tri[2]], tmin, best, t, u, v)) {
-                best = t;
-                tHit = t;
-                primHit = ref.index;
-                found = true;
-            }
-        }
-    }
-    return found;
-}
-
-// Not the renderer's code: the same BVH and kernels, but the nearer child (by box entry
-// distance) is visited first and a box behind the closest hit so far is never pushed. It
-// measures how much of the gap the traversal order alone accounts for.
-bool boxEntry(const Vec3& lo, const Vec3& hi, const Vec3& o, const Vec3& inv, double tmin, double tmax, double& entry) {
-    for (int a = 0; a < 3; ++a) {
-        double t0 = (lo[a] - o[a]) * inv[a];
-        double t1 = (hi[a] - o[a]) * inv[a];
-        if (t0 > t1) std::swap(t0, t1);
-        tmin = t0 > tmin ? t0 : tmin;
-        tmax = t1 < tmax ? t1 : tmax;
-        if (tmin > tmax) return false;
-    }
-    entry = tmin;
-    return true;
-}
-
-bool orderedClosest(const Bvh& bvh, const Mesh& m, const Vec3& o, const Vec3& d, double tmin, double tmax, double& tHit,
-                    std::uint32_t& primHit) {
-    if (bvh.nodes.empty()) return false;
-    const Vec3 inv{1.0 / d.x, 1.0 / d.y, 1.0 / d.z};
-    TriRay tr;
-    tr.setup(d);
-    std::uint32_t stack[128];
-    double entryStack[128];
-    int sp = 0;
-    double best = tmax;
-    double e = 0;
-    if (!boxEntry(bvh.nodes[0].lo, bvh.nodes[0].hi, o, inv, tmin, best, e)) return false;
-    stack[sp] = 0, entryStack[sp++] = e;
-    bool found = false;
-    while (sp > 0) {
-        --sp;
-        if (entryStack[sp] > best) continue;
-        const std::uint32_t self = stack[sp];
-        const BvhNode& node = bvh.nodes[self];
-        if (node.count == 0) {
-            const std::uint32_t l = self + 1, r = node.first;
-            double el = 0, er = 0;
-            const bool hl = boxEntry(bvh.nodes[l].lo, bvh.nodes[l].hi, o, inv, tmin, best, el);
-            const bool hr = boxEntry(bvh.nodes[r].lo, bvh.nodes[r].hi, o, inv, tmin, best, er);
-            if (sp + 2 > 128) continue;
-            if (hl && hr) {
-                if (el <= er) stack[sp] = r, entryStack[sp++] = er, stack[sp] = l, entryStack[sp++] = el;
-                else stack[sp] = l, entryStack[sp++] = el, stack[sp] = r, entryStack[sp++] = er;
-            } else if (hl) {
-                stack[sp] = l, entryStack[sp++] = el;
-            } else if (hr) {
-                stack[sp] = r, entryStack[sp++] = er;
-            }
-            continue;
-        }
-        for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-            const PrimRef& ref = bvh.prims[i];
-            if (ref.geom == PrimRef::kQuadricGeom) continue;
-            const std::uint32_t* tri = &m.tri[std::size_t{ref.index} * 3];
-            double t = 0, u = 0, v = 0;
-            if (rib::render::detail::intersectTriangle(tr, o, m.P[tri[0]], m.P[tri[1]], m.P[tri[2]], tmin, best, t, u, v)) {
-                best = t;
-                tHit = t;
-                primHit = ref.index;
-                found = true;
-            }
-        }
-    }
-    return found;
-}
-
-template <bool Ordered>
-void traceLibrib(const Bvh& bvh, const Mesh& m, const Rays& rays, Result& res) {
+// The renderer's own traversal (trace.hpp, the function render.cpp calls per layer of a
+// camera ray), on a scene that holds just this mesh.
+void traceLibrib(const SceneData& scene, const Rays& rays, Result& res) {
     const std::size_t n = rays.size();
+    const double inf = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3 o{rays.o[3 * i], rays.o[3 * i + 1], rays.o[3 * i + 2]};
         const Vec3 d{rays.d[3 * i], rays.d[3 * i + 1], rays.d[3 * i + 2]};
-        double t = 0;
-        std::uint32_t p = ~0u;
-        const double inf = std::numeric_limits<double>::infinity();
-        const bool hit = Ordered ? orderedClosest(bvh, m, o, d, 0, inf, t, p) : libribClosest(bvh, m, o, d, 0, inf, t, p);
-        res.t[i] = hit ? static_cast<float>(t) : std::numeric_limits<float>::infinity();
-        res.prim[i] = hit ? p : ~0u;
+        Hit h;
+        const bool hit = rib::render::detail::closestHit(scene, o, d, 0, inf, h);
+        res.t[i] = hit ? static_cast<float>(h.t) : std::numeric_limits<float>::infinity();
+        res.prim[i] = hit ? h.ref.index : ~0u;
     }
 }
 
@@ -379,8 +271,8 @@ Agreement compare(const Result& a, const Result& b) {
                  "usage: rib_bench_embree [--mesh sphere|soup] [--tris N] [--rays N] [--seed S] [--repeat R] [--no-packets]\n"
                  "  Traces the same seeded camera and random rays against the same mesh with librib's\n"
                  "  BVH and with Embree 3 (rtcIntersect1, rtcIntersect8, rtcIntersect16), single-threaded,\n"
-                 "  and reports rays per CPU second and the ratio. A variant of librib's traversal that\n"
-                 "  visits the nearer child first (not the renderer's code) is measured alongside.\n"
+                 "  and reports rays per CPU second and the ratio. librib's side is the renderer's own\n"
+                 "  closestHit (librib/render/src/trace.hpp) on a scene holding just the mesh.\n"
                  "  --mesh     sphere (a bumpy sphere, default) or soup (random overlapping triangles)\n"
                  "  --tris     triangle count (default 1000000; the sphere rounds it)\n"
                  "  --rays     rays per set (default 1000000; camera rays round to a square of 8x8 tiles)\n"
@@ -424,12 +316,14 @@ int main(int argc, char** argv) {
     const FloatMesh fm = opt.mesh == "sphere" ? makeSphere(opt.tris) : makeSoup(opt.tris, opt.seed);
     const std::size_t triCount = fm.tri.size() / 3;
 
-    // librib: the mesh in double, primitive bounds as the scene builder computes them.
-    Mesh mesh;
+    // librib: the mesh in double, primitive bounds as the scene builder computes them, in
+    // a render scene of its own.
+    SceneData sd;
+    sd.meshes.emplace_back();
+    Mesh& mesh = sd.meshes.back();
     mesh.P.resize(fm.vertexCount());
     for (std::size_t v = 0; v < mesh.P.size(); ++v) mesh.P[v] = {fm.P[3 * v], fm.P[3 * v + 1], fm.P[3 * v + 2]};
     mesh.tri = fm.tri;
-    Bvh bvh;
     double libribBuild = 0;
     {
         std::vector<PrimRef> refs(triCount);
@@ -443,7 +337,7 @@ int main(int argc, char** argv) {
             hi[t] = rib::render::detail::vmax(a, rib::render::detail::vmax(b, c));
         }
         const double c0 = processCpu();
-        bvh.build(std::move(refs), lo, hi);
+        sd.bvh.build(std::move(refs), std::move(lo), std::move(hi), sd.meshes);
         libribBuild = processCpu() - c0;
     }
 
@@ -475,14 +369,14 @@ int main(int argc, char** argv) {
     std::printf("rib_bench_embree: Embree %d.%d.%d, mesh %s, %zu triangles, %zu vertices, seed %llu, best of %d runs\n",
                 RTC_VERSION_MAJOR, RTC_VERSION_MINOR, RTC_VERSION_PATCH, opt.mesh.c_str(), triCount, fm.vertexCount(),
                 static_cast<unsigned long long>(opt.seed), opt.repeat);
-    std::printf("build (CPU s, 1 thread): librib binned SAH %.3f (%zu nodes), Embree HIGH %.3f\n", libribBuild,
-                bvh.nodes.size(), embreeBuild);
+    std::printf("build (CPU s, 1 thread): librib binned SAH %.3f (%zu 4-wide nodes, %zu leaf blocks), Embree HIGH %.3f\n",
+                libribBuild, sd.bvh.nodes.size(), sd.bvh.blocks.size(), embreeBuild);
     std::printf("native packets: ray8 %s, ray16 %s\n", native8 ? "yes" : "no", native16 ? "yes" : "no");
 
     const std::vector<Rays> sets = {cameraRays(opt.rays, opt.seed), randomRays(opt.rays, opt.seed)};
-    enum { kLibrib, kOrdered, kE1, kE8, kE16, kTracers };
-    const char* tracerName[kTracers] = {"librib BVH (double, watertight)", "  variant: near child first", "Embree rtcIntersect1",
-                                         "Embree rtcIntersect8", "Embree rtcIntersect16"};
+    enum { kLibrib, kE1, kE8, kE16, kTracers };
+    const char* tracerName[kTracers] = {"librib closestHit (renderer's)", "Embree rtcIntersect1", "Embree rtcIntersect8",
+                                         "Embree rtcIntersect16"};
     const int tracers = opt.packets ? kTracers : kE8;
     double totalCpu[kTracers] = {};
     std::size_t totalRays = 0;
@@ -501,8 +395,7 @@ int main(int argc, char** argv) {
             for (int k = 0; k < tracers; ++k) {
                 const double c0 = threadCpu();
                 switch (k) {
-                case kLibrib: traceLibrib<false>(bvh, mesh, rays, res[kLibrib]); break;
-                case kOrdered: traceLibrib<true>(bvh, mesh, rays, res[kOrdered]); break;
+                case kLibrib: traceLibrib(sd, rays, res[kLibrib]); break;
                 case kE1: traceEmbree1(scene, rays, res[kE1]); break;
                 case kE8: traceEmbreeN<8, RTCRayHit8>(scene, rays, res[kE8], rtcIntersect8); break;
                 default: traceEmbreeN<16, RTCRayHit16>(scene, rays, res[kE16], rtcIntersect16); break;
@@ -542,8 +435,6 @@ int main(int argc, char** argv) {
     }
     const double ratio1 = (static_cast<double>(totalRays) / totalCpu[kE1]) / libribRate;
     std::printf("target (issue 5): Embree rtcIntersect1 / librib <= 3: %.2fx, %s\n", ratio1, ratio1 <= 3 ? "met" : "NOT met");
-    const double ratioOrdered = (static_cast<double>(totalRays) / totalCpu[kE1]) / (static_cast<double>(totalRays) / totalCpu[kOrdered]);
-    std::printf("  (near-child-first variant, not the renderer's code: %.2fx)\n", ratioOrdered);
 
     rtcReleaseScene(scene);
     rtcReleaseDevice(device);

@@ -14,6 +14,7 @@ librib_add_library(rib_render EXPORT_NAME render
     src/builder_requests.cpp
     src/tessellate.cpp
     src/subdivide.cpp
+    src/trace.cpp
     src/render.cpp
     src/image_io.cpp
   PUBLIC_DEPS librib::core

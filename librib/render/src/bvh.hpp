@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// Bounding volume hierarchy over primitive references, built with binned SAH (private).
+// Bounding volume hierarchy over primitive references (private): built as a binary binned
+// SAH tree, stored as a 4-wide tree of float boxes with each leaf's triangles copied next
+// to each other in traversal order.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +11,8 @@
 
 namespace rib::render::detail {
 
+struct Mesh;
+
 /// One primitive: a triangle of a mesh (geom < kQuadricGeom) or a quadric.
 struct PrimRef {
     static constexpr std::uint32_t kQuadricGeom = 0xFFFFFFFFu;
@@ -16,32 +20,36 @@ struct PrimRef {
     std::uint32_t index = 0;
 };
 
-struct BvhNode {
-    Vec3 lo, hi;
-    std::uint32_t first = 0;   ///< leaf: first primitive; inner: right child (left is next)
-    std::uint32_t count = 0;   ///< 0 for inner nodes
+/// Four children's boxes as floats rounded outward (so a box never shrinks), structure of
+/// arrays so that one ray is tested against the four at once.
+struct alignas(64) WideNode {
+    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+    float lo[3][4];               ///< [axis][child]; an empty slot has lo = +inf, hi = -inf
+    float hi[3][4];
+    std::uint32_t child[4];       ///< inner: node index; leaf: first block; kEmpty: no child
+    std::uint32_t blocks[4];      ///< 0: inner node; > 0: leaf of this many blocks
+};
+
+/// Up to four primitives of one leaf. Triangles' vertices are copied here, [vertex][axis]
+/// [lane], so the kernel reads them without going through the mesh's index array. Lanes
+/// that are quadrics or padding hold zero vertices, a degenerate triangle the kernel
+/// rejects exactly (its determinant is 0).
+struct alignas(64) TriBlock {
+    static constexpr int kLanes = 4;
+    static constexpr std::uint32_t kNoPrim = 0xFFFFFFFFu;
+    double v[3][3][kLanes];
+    std::uint32_t prim[kLanes];   ///< position in Bvh::prims (the tie-break order), or kNoPrim
+    std::uint32_t triangles = 0;  ///< bit per lane: a triangle
+    std::uint32_t quadrics = 0;   ///< bit per lane: a quadric
 };
 
 struct Bvh {
-    std::vector<BvhNode> nodes;
-    std::vector<PrimRef> prims;
+    std::vector<WideNode> nodes;     ///< nodes[0] is the root (when prims is not empty)
+    std::vector<TriBlock> blocks;
+    std::vector<PrimRef> prims;      ///< in leaf order; a position here breaks ties between equal hits
     /// Builds from primitive bounds (lo/hi per primitive); `refs` is reordered into prims.
-    void build(std::vector<PrimRef> refs, const std::vector<Vec3>& lo, const std::vector<Vec3>& hi);
+    /// Triangles' vertices are read from `meshes`.
+    void build(std::vector<PrimRef> refs, std::vector<Vec3> lo, std::vector<Vec3> hi, const std::vector<Mesh>& meshes);
 };
-
-/// Slab test of a ray (origin o, inverse direction inv) against a box, within [tmin, tmax].
-inline bool hitBox(const Vec3& lo, const Vec3& hi, const Vec3& o, const Vec3& inv, double tmin, double tmax) {
-    for (int a = 0; a < 3; ++a) {
-        double t0 = (lo[a] - o[a]) * inv[a];
-        double t1 = (hi[a] - o[a]) * inv[a];
-        if (t0 > t1) std::swap(t0, t1);
-        // NaN (0 * inf when the origin lies on a slab plane) must not cull: a comparison with
-        // NaN is false, so the old bound is kept.
-        tmin = t0 > tmin ? t0 : tmin;
-        tmax = t1 < tmax ? t1 : tmax;
-        if (tmin > tmax) return false;
-    }
-    return true;
-}
 
 }  // namespace rib::render::detail

@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "scene_data.hpp"
-#include "triangle.hpp"
+#include "trace.hpp"
 
 namespace rib::render {
 
@@ -47,7 +47,9 @@ double filterWeight(const FilterSpec& f, double x, double y) {
 
 namespace {
 
-constexpr int kTile = 16;
+// 32x32: a filter margin of one pixel re-traces 13% of a tile's samples (27% at 16x16), and a
+// 512x384 image still has 192 tiles to balance over the threads.
+constexpr int kTile = 32;
 constexpr int kMaxLayers = 64;
 
 struct RayCamera {
@@ -69,57 +71,6 @@ struct RayCamera {
         }
     }
 };
-
-struct Hit {
-    double t = 0;
-    PrimRef ref;
-    double u = 0, v = 0;   // quadric (u, v), or barycentrics of vertices 1 and 2
-    Vec3 po;               // quadric: object-space hit point
-};
-
-// Nearest hit with t in (tmin, tmax), ignoring `skip` at exactly t == tmin (the surface the
-// previous layer stopped at).
-bool closestHit(const SceneData& s, const Vec3& o, const Vec3& d, double tmin, double tmax, Hit& hit) {
-    if (s.bvh.nodes.empty()) return false;
-    const Vec3 inv{1.0 / d.x, 1.0 / d.y, 1.0 / d.z};
-    TriRay tr;
-    tr.setup(d);
-    std::uint32_t stack[128];
-    int sp = 0;
-    stack[sp++] = 0;
-    bool found = false;
-    double best = tmax;
-    while (sp > 0) {
-        const BvhNode& node = s.bvh.nodes[stack[--sp]];
-        if (!hitBox(node.lo, node.hi, o, inv, tmin, best)) continue;
-        if (node.count == 0) {
-            const std::uint32_t self = static_cast<std::uint32_t>(&node - s.bvh.nodes.data());
-            if (sp + 2 > 128) continue;
-            stack[sp++] = node.first;
-            stack[sp++] = self + 1;
-            continue;
-        }
-        for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-            const PrimRef& ref = s.bvh.prims[i];
-            double t = 0, u = 0, v = 0;
-            Vec3 po;
-            bool ok = false;
-            if (ref.geom == PrimRef::kQuadricGeom) {
-                ok = intersectQuadric(s.quadrics[ref.index], o, d, tmin, best, t, u, v, &po);
-            } else {
-                const Mesh& m = s.meshes[ref.geom];
-                const std::uint32_t* tri = &m.tri[std::size_t{ref.index} * 3];
-                ok = intersectTriangle(tr, o, m.P[tri[0]], m.P[tri[1]], m.P[tri[2]], tmin, best, t, u, v);
-            }
-            if (ok) {
-                best = t;
-                hit = {t, ref, u, v, po};
-                found = true;
-            }
-        }
-    }
-    return found;
-}
 
 double smoothstep(double a, double b, double x) {
     if (a == b) return x < a ? 0 : 1;
@@ -326,8 +277,9 @@ Image render(const Scene& scene, const RenderOptions& options) {
 
     const int tilesX = (img.width + kTile - 1) / kTile, tilesY = (img.height + kTile - 1) / kTile;
     const int ntiles = tilesX * tilesY;
-    std::atomic<int> nextTile{0};
-    std::atomic<int> doneTiles{0};
+    // Tiles are handed out dynamically; the two counters sit on separate cache lines.
+    alignas(64) std::atomic<int> nextTile{0};
+    alignas(64) std::atomic<int> doneTiles{0};
     std::mutex progressMutex;
     const double invGamma = cam.gamma > 0 ? 1.0 / cam.gamma : 1.0;
 

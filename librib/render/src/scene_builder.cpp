@@ -211,7 +211,7 @@ void Impl::endWorld() {
     inWorld = false;
     const bool wanted = opt.onlyFrame < 0 || opt.onlyFrame == worldIndex;
     if (wanted && data) {
-        data->bvh.build(std::move(refs), rlo, rhi);
+        data->bvh.build(std::move(refs), std::move(rlo), std::move(rhi), data->meshes);
         Scene s;
         s.frame = frameNumber;
         s.index = worldIndex;
@@ -628,6 +628,12 @@ void Impl::addMesh(Mesh&& m) {
     data->meshes.push_back(std::move(m));
     const Mesh& mesh = data->meshes.back();
     const auto gi = static_cast<std::uint32_t>(data->meshes.size() - 1);
+    // Grow once per mesh (geometrically, so many small meshes stay linear).
+    const std::size_t need = refs.size() + mesh.tri.size() / 3;
+    if (need > refs.capacity()) {
+        const std::size_t cap = std::max(need, 2 * refs.capacity());
+        refs.reserve(cap), rlo.reserve(cap), rhi.reserve(cap);
+    }
     for (std::size_t t = 0; t < mesh.tri.size() / 3; ++t) {
         const Vec3& a = mesh.P[mesh.tri[t * 3]];
         const Vec3& b = mesh.P[mesh.tri[t * 3 + 1]];
@@ -771,8 +777,10 @@ std::string lower(std::string_view s) {
 }
 
 std::string handleKey(const Value& v) {
-    if (!v.ints.empty()) return "#" + std::to_string(v.ints[0]);
-    if (!v.floats.empty()) return "#" + std::to_string(static_cast<long long>(v.floats[0]));
+    // Appended rather than "#" + string: GCC 12 at -O3 warns falsely (-Wrestrict) on the latter.
+    std::string key = "#";
+    if (!v.ints.empty()) return key += std::to_string(v.ints[0]);
+    if (!v.floats.empty()) return key += std::to_string(static_cast<long long>(v.floats[0]));
     if (!v.strings.empty()) return std::string(v.strings[0]);
     return {};
 }
