@@ -156,8 +156,7 @@ void Binder::add(const Token& t, const Lexer& lexer, FileId file) {
             r.intFirst = static_cast<std::uint32_t>(m_ints.size());
             r.count = t.valueSize;
             r.range = t.range(file);
-            m_floats.resize(m_floats.size() + t.valueSize);
-            lexer.floatArray(t, m_floats.data() + r.numFirst);
+            lexer.appendFloatArray(t, m_floats);
             m_raws.push_back(r);
             return;
         }

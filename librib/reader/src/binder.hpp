@@ -47,7 +47,12 @@ using ReportFn = std::function<void(DiagCode, const SourceRange&, std::string)>;
 
 class Binder {
 public:
-    Binder(DeclarationTable& decls, ReportFn report) : m_decls(decls), m_report(std::move(report)) {}
+    Binder(DeclarationTable& decls, ReportFn report) : m_decls(decls), m_report(std::move(report)) {
+        // Room for a large mesh from the start (address space only until used): growing by
+        // doubling through the first big requests copied megabytes.
+        m_floats.reserve(std::size_t{1} << 20);
+        m_ints.reserve(std::size_t{1} << 18);
+    }
 
     void reset();
     void start(const Token& name, FileId file);

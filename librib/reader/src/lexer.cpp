@@ -157,6 +157,19 @@ void Lexer::floatArray(const Token& t, float* out) const {
     }
 }
 
+void Lexer::appendFloatArray(const Token& t, std::vector<float>& out) const {
+    // Through a small buffer: resize() would zero the new elements only to overwrite them.
+    constexpr std::uint32_t kBatch = 512;
+    float batch[kBatch];
+    Token part = t;
+    for (std::uint32_t done = 0; done < t.valueSize; done += kBatch) {
+        part.valueBegin = t.valueBegin + 4 * std::uint64_t{done};
+        part.valueSize = std::min(kBatch, t.valueSize - done);
+        floatArray(part, batch);
+        out.insert(out.end(), batch, batch + part.valueSize);
+    }
+}
+
 std::string_view Lexer::nameText(const Token& t) const {
     if (t.binary) return m_requests[t.binaryCode].name;
     return bytes(t.begin, t.end);

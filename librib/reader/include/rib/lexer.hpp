@@ -130,6 +130,8 @@ public:
     std::string_view stringValue(const Token& t) const;
     /// Copies a FloatArray token's elements (big-endian in the input) to `out`.
     void floatArray(const Token& t, float* out) const;
+    /// Appends a FloatArray token's elements to `out` (no zero-filling of the new elements).
+    void appendFloatArray(const Token& t, std::vector<float>& out) const;
     /// A Name token's spelling (for binary requests, the name given by 0314).
     std::string_view nameText(const Token& t) const;
     /// Human-readable message for an Invalid token.
