@@ -90,6 +90,33 @@ TEST_CASE("conversion does not depend on the C locale", "[numbers]") {
     if (!switched) WARN("no comma-decimal locale installed; checked in the C locale only");
 }
 
+namespace {
+
+/// A random number lexeme: an optional '-', then 1 to maxDigits digits, as an integer (at
+/// most 9 digits) one time in three, else with a point anywhere among them and, one time in
+/// `exponentOneIn` (0: never), an exponent.
+struct RandomNumber {
+    std::string text;
+    bool integer;
+};
+RandomNumber randomNumber(std::mt19937_64& rng, int maxDigits, unsigned exponentOneIn) {
+    RandomNumber n{rng() % 3 == 0 ? "-" : "", false};
+    const int digits = 1 + static_cast<int>(rng() % static_cast<unsigned>(maxDigits));
+    std::string d;
+    for (int k = 0; k < digits; ++k) d += static_cast<char>('0' + rng() % 10);
+    n.integer = digits <= 9 && rng() % 3 == 0;
+    if (n.integer) {
+        n.text += d;
+        return n;
+    }
+    const int point = static_cast<int>(rng() % static_cast<unsigned>(digits + 1));
+    n.text += d.substr(0, static_cast<std::size_t>(point)) + "." + d.substr(static_cast<std::size_t>(point));
+    if (exponentOneIn && rng() % exponentOneIn == 0) n.text += "e" + std::to_string(static_cast<int>(rng() % 40) - 20);
+    return n;
+}
+
+}  // namespace
+
 TEST_CASE("number runs inside brackets convert exactly as std::from_chars, with line counts", "[numbers]") {
     // Lexer::numberRun has its own short-form fast path: check it against from_chars on a
     // mix of integers, reals with and without exponents and every separator.
@@ -102,20 +129,10 @@ TEST_CASE("number runs inside brackets convert exactly as std::from_chars, with 
     const char* seps[] = {" ", " ", " ", "  ", "\n", "\t", "\r\n", "\r"};
     for (int i = 0; i < kCount; ++i) {
         const std::size_t start = text.size();
-        if (rng() % 3 == 0) text += '-';
-        const int digits = 1 + static_cast<int>(rng() % 16);
-        std::string d;
-        for (int k = 0; k < digits; ++k) d += static_cast<char>('0' + rng() % 10);
-        const bool integer = digits <= 9 && rng() % 3 == 0;
-        if (integer) {
-            text += d;
-        } else {
-            const int point = static_cast<int>(rng() % static_cast<unsigned>(digits + 1));
-            text += d.substr(0, static_cast<std::size_t>(point)) + "." + d.substr(static_cast<std::size_t>(point));
-            if (rng() % 8 == 0) text += "e" + std::to_string(static_cast<int>(rng() % 40) - 20);
-        }
+        const RandomNumber n = randomNumber(rng, 16, 8);
+        text += n.text;
         spans.emplace_back(start, text.size());
-        isInt.push_back(integer);
+        isInt.push_back(n.integer);
         const std::string sep = seps[rng() % 8];
         if (sep == "\n" || sep == "\r\n" || sep == "\r") ++lines;
         text += sep;
@@ -259,18 +276,9 @@ TEST_CASE("short numbers at the start of a buffer convert as std::from_chars", "
     std::mt19937_64 rng(99);
     int mismatches = 0;
     for (int i = 0; i < 20000; ++i) {
-        std::string text;
-        if (rng() % 3 == 0) text += '-';
-        const int digits = 1 + static_cast<int>(rng() % 18);
-        std::string d;
-        for (int k = 0; k < digits; ++k) d += static_cast<char>('0' + rng() % 10);
-        const bool integer = digits <= 9 && rng() % 3 == 0;
-        if (integer) {
-            text += d;
-        } else {
-            const int point = static_cast<int>(rng() % static_cast<unsigned>(digits + 1));
-            text += d.substr(0, static_cast<std::size_t>(point)) + "." + d.substr(static_cast<std::size_t>(point));
-        }
+        const RandomNumber n = randomNumber(rng, 18, 0);
+        const bool integer = n.integer;
+        std::string text = n.text;
         const std::size_t length = text.size();
         text += std::string(48, ' ');   // room for the word loads, as in a real window
         const std::vector<Token> tokens = test::lexAll(text);
