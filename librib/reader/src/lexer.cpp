@@ -527,9 +527,8 @@ alignas(16) constexpr unsigned char kTailMask[32] = {0,    0,    0,    0,    0, 
 /// readable. False for anything else (exponents, long or out-of-range numbers, glued tokens,
 /// malformed text) and where finishShortNumber declines: scanNumber decides those.
 ///
-/// With SSE2 one 16-byte compare finds the digit runs, and a second load ending at the
-/// number's last byte right-aligns its digits for a multiply-add conversion: the value with
-/// the point read as a 0 digit is int * 10^(n2+1) + frac, so m = frac + (that - frac) / 10.
+/// With SSE2 one 16-byte compare finds where the number ends, and scanDelimitedNumber
+/// converts it; the word-at-a-time form takes longer numbers and those at the window start.
 [[gnu::always_inline]] inline bool scanShortNumber(const char* w, const char* windowStart, ShortNumber& out) {
 #if defined(__SSE2__)
     const char* s = w;
@@ -548,17 +547,11 @@ alignas(16) constexpr unsigned char kTailMask[32] = {0,    0,    0,    0,    0, 
         n2 = static_cast<unsigned>(std::countr_zero(nonDigits >> (n1 + 1)));
         length = n1 + 1 + n2;
     }
-    if (length > 16 || s + length - 16 < windowStart) return scanShortNumberWords(w, out);
+    const unsigned tokenLength = static_cast<unsigned>(s - w) + length;   // with the sign
+    if (tokenLength > 16 || static_cast<std::size_t>(w - windowStart) + tokenLength < 16)
+        return scanShortNumberWords(w, out);
     if (n1 + n2 == 0 || !endsShortNumber(s[length])) return false;
-    const __m128i tail = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + length - 16));
-    __m128i digits = _mm_and_si128(_mm_sub_epi8(tail, zeroChar),
-                                   _mm_loadu_si128(reinterpret_cast<const __m128i*>(kTailMask + length)));
-    if (!real) return finishShortNumber(sixteenDigits(digits), 0, false, neg, s + length, out);
-    digits = _mm_andnot_si128(_mm_cmpeq_epi8(tail, _mm_set1_epi8('.')), digits);
-    const std::uint64_t withPoint = sixteenDigits(digits);
-    const std::uint64_t frac = sixteenDigits(
-        _mm_and_si128(digits, _mm_loadu_si128(reinterpret_cast<const __m128i*>(kTailMask + n2))));
-    return finishShortNumber(frac + (withPoint - frac) / 10, n2, true, neg, s + length, out);
+    return scanDelimitedNumber(w, tokenLength, out);
 #else
     (void)windowStart;
     return scanShortNumberWords(w, out);
