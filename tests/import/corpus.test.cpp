@@ -21,19 +21,6 @@ using rib::DiagCode;
 
 namespace {
 
-std::vector<fs::path> corpusFiles(const std::string& dir, std::initializer_list<const char*> exts) {
-    std::vector<fs::path> out;
-    fs::path root = rib::test::sharedCorpus() / dir;
-    if (!fs::exists(root)) return out;
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-        if (!e.is_regular_file()) continue;
-        for (const char* x : exts)
-            if (e.path().extension() == x) out.push_back(e.path());
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 // Importer -> (validator) -> recorder; validator findings collected separately.
 template <class Import>
 rib::test::ImportRun convertChecked(Import&& import, std::size_t& checkErrors, std::vector<std::string>& checkMessages) {
@@ -117,7 +104,7 @@ const std::map<std::string, DiagCode> kInvalidGltf = {
 
 TEST_CASE("every shared-corpus glTF converts with the source's counts", "[import][gltf][corpus]") {
     LIBRIB_REQUIRE_SHARED_CORPUS();
-    auto files = corpusFiles("gltf", {".gltf", ".glb"});
+    auto files = rib::test::sharedCorpusFiles("gltf", {".gltf", ".glb"});
     REQUIRE(files.size() >= 40);
     for (const auto& f : files) {
         INFO(f.string());
@@ -162,7 +149,7 @@ TEST_CASE("every shared-corpus glTF converts with the source's counts", "[import
 
 TEST_CASE("every shared-corpus OBJ converts with the source's counts", "[import][obj][corpus]") {
     LIBRIB_REQUIRE_SHARED_CORPUS();
-    auto files = corpusFiles("obj", {".obj"});
+    auto files = rib::test::sharedCorpusFiles("obj", {".obj"});
     REQUIRE(files.size() >= 40);
     // Files with real errors in them (reported with their lines; the rest converts).
     const std::map<std::string, DiagCode> invalid = {

@@ -46,13 +46,11 @@ struct NodeUse {
     glm::dmat4 world;
 };
 
-/// Every node reachable from the scenes (all scenes), with its world matrix.
-inline std::vector<NodeUse> sceneNodes(const tinygltf::Model& m) {
+/// Every node reachable from `roots`, depth first in file order, with its world matrix.
+inline std::vector<NodeUse> nodesFrom(const tinygltf::Model& m, const std::vector<int>& roots) {
     std::vector<NodeUse> out;
     std::vector<std::pair<int, glm::dmat4>> stack;
-    for (const auto& s : m.scenes)
-        for (int r : s.nodes) stack.push_back({r, glm::dmat4(1.0)});
-    std::reverse(stack.begin(), stack.end());
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::dmat4(1.0)});
     while (!stack.empty()) {
         auto [n, parent] = stack.back();
         stack.pop_back();
@@ -62,6 +60,13 @@ inline std::vector<NodeUse> sceneNodes(const tinygltf::Model& m) {
         for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back({*it, w});
     }
     return out;
+}
+
+/// Every node reachable from the scenes (all scenes), with its world matrix.
+inline std::vector<NodeUse> sceneNodes(const tinygltf::Model& m) {
+    std::vector<int> roots;
+    for (const auto& s : m.scenes) roots.insert(roots.end(), s.nodes.begin(), s.nodes.end());
+    return nodesFrom(m, roots);
 }
 
 /// Integer elements of an accessor (tightly packed or strided, no sparse).

@@ -122,18 +122,7 @@ inline std::vector<NodeUse> firstSceneNodes(const tinygltf::Model& m) {
         for (std::size_t i = 0; i < m.nodes.size(); ++i)
             if (!child[i]) roots.push_back(static_cast<int>(i));
     }
-    std::vector<NodeUse> out;
-    std::vector<std::pair<int, glm::dmat4>> stack;
-    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::dmat4(1.0)});
-    while (!stack.empty()) {
-        auto [n, parent] = stack.back();
-        stack.pop_back();
-        glm::dmat4 w = parent * localMatrix(m.nodes[static_cast<std::size_t>(n)]);
-        out.push_back({n, w});
-        const auto& ch = m.nodes[static_cast<std::size_t>(n)].children;
-        for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back({*it, w});
-    }
-    return out;
+    return nodesFrom(m, roots);
 }
 
 /// World matrices of every node (for skin joints, which may sit outside the scene's tree).

@@ -334,19 +334,6 @@ void verifyOblique(Import&& import, const ref::Scene& s, bool mustCover) {
     }
 }
 
-std::vector<fs::path> corpusFiles(const std::string& dir, std::initializer_list<const char*> exts) {
-    std::vector<fs::path> out;
-    fs::path root = rib::test::sharedCorpus() / dir;
-    if (!fs::exists(root)) return out;
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-        if (!e.is_regular_file()) continue;
-        for (const char* x : exts)
-            if (e.path().extension() == x) out.push_back(e.path());
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 }  // namespace
 
 // Not rendered, because they do not convert (corpus.test.cpp checks their errors): the
@@ -356,7 +343,7 @@ std::vector<fs::path> corpusFiles(const std::string& dir, std::initializer_list<
 // own oblique camera.
 TEST_CASE("every shared-corpus glTF renders as its source projects", "[import][render][corpus]") {
     LIBRIB_REQUIRE_SHARED_CORPUS();
-    auto files = corpusFiles("gltf", {".gltf", ".glb"});
+    auto files = rib::test::sharedCorpusFiles("gltf", {".gltf", ".glb"});
     REQUIRE(files.size() >= 40);
     std::size_t verified = 0, skipped = 0;
     for (const auto& f : files) {
@@ -397,7 +384,7 @@ TEST_CASE("every shared-corpus glTF renders as its source projects", "[import][r
 
 TEST_CASE("every shared-corpus OBJ renders as its source projects", "[import][render][corpus]") {
     LIBRIB_REQUIRE_SHARED_CORPUS();
-    auto files = corpusFiles("obj", {".obj"});
+    auto files = rib::test::sharedCorpusFiles("obj", {".obj"});
     REQUIRE(files.size() >= 40);
     // Files with errors in them (corpus.test.cpp checks the diagnostics): what converts is
     // whatever survives the error handling, which tinyobjloader does differently.

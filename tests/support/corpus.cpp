@@ -21,18 +21,25 @@ bool hasSharedCorpus() {
 
 std::filesystem::path projectCorpus() { return std::filesystem::path(LIBRIB_SOURCE_DIR) / "corpus"; }
 
-std::vector<std::filesystem::path> sharedRibFiles() {
+std::vector<std::filesystem::path> sharedCorpusFiles(const std::string& dir,
+                                                     std::initializer_list<const char*> extensions) {
     std::vector<std::filesystem::path> out;
     std::error_code ec;
-    const auto root = sharedCorpus() / "rib";
+    const auto root = sharedCorpus() / dir;
     if (!std::filesystem::is_directory(root, ec)) return out;
     for (auto it = std::filesystem::recursive_directory_iterator(root, ec);
          !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
-        if (it->is_regular_file(ec)) out.push_back(it->path());
+        if (!it->is_regular_file(ec)) continue;
+        const auto ext = it->path().extension();
+        if (extensions.size() == 0 || std::any_of(extensions.begin(), extensions.end(),
+                                                  [&](const char* x) { return ext == x; }))
+            out.push_back(it->path());
     }
     std::sort(out.begin(), out.end());
     return out;
 }
+
+std::vector<std::filesystem::path> sharedRibFiles() { return sharedCorpusFiles("rib"); }
 
 std::filesystem::path sharedRib(const std::string& relative) { return sharedCorpus() / "rib" / relative; }
 

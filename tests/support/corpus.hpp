@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,11 @@ bool hasSharedCorpus();
 /// The project's own corpus/ directory.
 std::filesystem::path projectCorpus();
 
-/// Every regular file under `sharedCorpus()/rib` (recursively), sorted, as absolute paths.
+/// Every regular file under `sharedCorpus()/<dir>` (recursively) whose extension is one of
+/// `extensions` (all files when empty), sorted, as absolute paths; empty without the corpus.
+std::vector<std::filesystem::path> sharedCorpusFiles(const std::string& dir,
+                                                     std::initializer_list<const char*> extensions = {});
+/// sharedCorpusFiles("rib"): every file of the RIB corpus.
 std::vector<std::filesystem::path> sharedRibFiles();
 /// `sharedCorpus()/rib/<relative>`.
 std::filesystem::path sharedRib(const std::string& relative);
