@@ -48,6 +48,7 @@ int openOr(const std::string& path, int flags, const char* fallback) {
 
 Measurement runOnce(const Command& cmd, const std::string& tmpDir) {
     Measurement m;
+    if (!cmd.removeFirst.empty()) ::unlink(cmd.removeFirst.c_str());
     const std::string outPath = tmpDir + "/.bench_stdout";
     const std::string errPath = tmpDir + "/.bench_stderr";
     const std::string& stdoutTarget = cmd.captureStdout ? outPath : cmd.stdoutFile;

@@ -22,6 +22,7 @@ struct Command {
     std::string pipeFromFile;     ///< non-empty: stdin is a pipe fed by `cat <file>`
     std::string stdoutFile;       ///< empty: /dev/null unless captureStdout
     bool captureStdout = false;
+    std::string removeFirst;      ///< non-empty: deleted before each run (an output made afresh)
 };
 
 /// Runs `cmd` once. `tmpDir` holds the capture files. Never throws; a failure to start the

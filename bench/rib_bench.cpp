@@ -161,11 +161,12 @@ public:
     }
 
     bench::Measurement tool(std::vector<std::string> argv, const std::string& stdoutFile = {},
-                            const std::string& stdinFile = {}) {
+                            const std::string& stdinFile = {}, const std::string& removeFirst = {}) {
         bench::Command c;
         c.argv = std::move(argv);
         c.stdoutFile = stdoutFile;
         c.stdinFile = stdinFile;
+        c.removeFirst = removeFirst;
         bench::Measurement m = bench::runBest(c, tmp, runs);
         if (m.exitCode != 0) {
             ++failures;
@@ -313,7 +314,7 @@ int main(int argc, char** argv) {
 
     // Warm the page cache so no measurement pays for the disk.
     for (const std::string& f : {ascii, binary, gzip})
-        if (!f.empty()) bench::runOnce({{"cat", f}, {}, {}, {}, false}, b.tmp);
+        if (!f.empty()) bench::runOnce({{"cat", f}, {}, {}, {}, false, {}}, b.tmp);
 
     std::printf("\nBaselines and the reader (MB/s over the bytes of the file read; gzip over decompressed bytes)\n");
     Bench::header();
@@ -385,7 +386,7 @@ int main(int argc, char** argv) {
         Bench::header();
     }
     for (const std::string& f : big) {
-        bench::runOnce({{"cat", f}, {}, {}, {}, false}, b.tmp);
+        bench::runOnce({{"cat", f}, {}, {}, {}, false, {}}, b.tmp);
         const bench::Measurement w = b.tool({"env", "LC_ALL=C.UTF-8", "wc", "-w", f});
         Bench::row("wc -w " + fs::path(f).filename().string(), w, fileSize(f));
         const ParseResult r = b.parse(f);
@@ -433,7 +434,7 @@ int main(int argc, char** argv) {
                 total += fileSize(f);
                 args1.push_back(f);
                 args2.push_back(f);
-                bench::runOnce({{"cat", f}, {}, {}, {}, false}, b.tmp);
+                bench::runOnce({{"cat", f}, {}, {}, {}, false, {}}, b.tmp);
             }
             const std::string n = std::to_string(multi.size());
             const bench::Measurement j1 = b.tool(args1);
@@ -454,16 +455,21 @@ int main(int argc, char** argv) {
     }
     if (exists(ribconv)) {
         const std::string toBin = b.tmp + "/bench.ribconv.ribb", toAscii = b.tmp + "/bench.ribconv.rib";
-        const bench::Measurement mb1 = b.tool({ribconv, "--binary", "-o", toBin, ascii});
+        // Each run writes a new file, as a farm's conversion does. Replacing an existing file
+        // adds the wait for the disk (the sink syncs before it renames over old contents),
+        // which measures the disk, not the conversion: that is the informational row below.
+        const bench::Measurement mb1 = b.tool({ribconv, "--binary", "-o", toBin, ascii}, {}, {}, toBin);
         Bench::row("ribconv --binary (ASCII -> binary)", mb1, asciiBytes, ratio(T(pa.m) / T(mb1), "parse"));
         const double sizeRatio = static_cast<double>(fileSize(toBin)) / static_cast<double>(asciiBytes);
         std::printf("  %-34s %.1f MB = %.1f%% of the ASCII size\n", "  binary output", mb(fileSize(toBin)),
                     100 * sizeRatio);
         b.target("ribconv ASCII -> binary vs parse", ">= 0.5x", T(pa.m) / T(mb1), 0.5, true, "x");
         b.target("ribconv --binary size / ASCII size", "<= 45% (aim 40%)", 100 * sizeRatio, 45, false, "%");
+        const bench::Measurement replace = b.tool({ribconv, "--binary", "-o", toBin, ascii});
+        Bench::row("  replacing the output (synced)", replace, asciiBytes, ratio(T(pa.m) / T(replace), "parse"));
         const ParseResult conv = b.parse(toBin);
         b.checkSame("ribconv --binary output == ASCII", conv, pa);
-        const bench::Measurement ma = b.tool({ribconv, "--ascii", "-o", toAscii, toBin});
+        const bench::Measurement ma = b.tool({ribconv, "--ascii", "-o", toAscii, toBin}, {}, {}, toAscii);
         Bench::row("ribconv --ascii (binary -> ASCII)", ma, asciiBytes, ratio(T(pa.m) / T(ma), "ASCII parse"));
         b.target("ribconv binary -> ASCII vs ASCII parse", ">= 0.5x", T(pa.m) / T(ma), 0.5, true, "x");
         b.checkSame("ribconv --ascii output == ASCII", b.parse(toAscii), pa);

@@ -209,6 +209,30 @@ TEST_CASE("streamed inputs give line text while the line is resident", "[source]
     CHECK_FALSE(sm.lineText(SourceRange{id, 2, 1, 8, 13}));
 }
 
+TEST_CASE("resident bytes: whole inputs always, streamed ones inside the current window", "[source]") {
+    SourceManager sm;
+    FileId plain = sm.addMemory("p.rib", "Sides 1\nSides 2\n");
+    CHECK(*sm.residentBytes(SourceRange{plain, 2, 1, 8, 13}) == "Sides");
+    CHECK_FALSE(sm.residentBytes(SourceRange{plain, 2, 1, 8, 99}));   // past the end
+    const std::string text = bigText(3u << 20);
+    FileId gz = sm.addMemory("s.gz", gzipBytes(text));
+    const SourceRange first{gz, 1, 1, 0, 6};
+    CHECK_FALSE(sm.residentBytes(first));   // nothing read yet
+    auto s = sm.stream(gz);
+    CHECK(*sm.residentBytes(first) == "Sphere");
+    // Once the window has moved on, the start is gone; what is in the window is there, and
+    // nothing was decoded whole to get it.
+    const std::uint64_t later = 2u << 20;
+    while (s->base() + s->data().size() < later + 6 && s->fill(later)) {
+    }
+    CHECK_FALSE(sm.residentBytes(first));
+    const SourceRange inside{gz, 0, 0, later, later + 6};
+    CHECK(*sm.residentBytes(inside) == text.substr(later, 6));
+    CHECK(s->data().size() < text.size());
+    s.reset();
+    CHECK_FALSE(sm.residentBytes(inside));
+}
+
 TEST_CASE("SourceRange::join and printing", "[source]") {
     SourceRange a{0, 1, 5, 4, 8}, b{0, 2, 1, 10, 12};
     CHECK(SourceRange::join(a, b) == SourceRange{0, 1, 5, 4, 12});

@@ -297,3 +297,75 @@ TEST_CASE("short numbers at the start of a buffer convert as std::from_chars", "
     }
     CHECK(mismatches == 0);
 }
+
+namespace {
+
+/// Every float value's spellings, one string per element: "d:<significand>/<fraction
+/// digits>", "x" (exact), "t:<source text>", "?" (unknown); "-" when the value has none.
+struct SpellingRecorder : RequestHandler {
+    std::string_view source;
+    std::vector<std::vector<std::string>> values;
+    void record(const Value& v) {
+        if (v.floats.empty()) return;
+        std::vector<std::string> out;
+        if (v.spellings.empty()) out.push_back("-");
+        CHECK((v.spellings.empty() || v.spellings.size() == v.floats.size()));
+        for (const NumberSpelling s : v.spellings) {
+            if (s.isDecimal())
+                out.push_back("d:" + std::to_string(s.significand()) + "/" + std::to_string(s.fractionDigits()));
+            else if (s.isExact())
+                out.push_back("x");
+            else if (s.isText())
+                out.push_back("t:" + std::string(source.substr(s.textOffset(), s.textLength())));
+            else
+                out.push_back("?");
+        }
+        values.push_back(out);
+    }
+    void request(const Call& c) override {
+        for (const Value& v : c.args) record(v);
+        for (const Param& p : c.params) record(p.value);
+    }
+};
+
+std::vector<std::vector<std::string>> spellingsOf(const std::string& bytes, bool keep = true) {
+    SourceManager sm;
+    CollectingSink sink;
+    DiagnosticEngine de(sink, sm);
+    FileId id = sm.addMemory("spell.rib", bytes);
+    SpellingRecorder h;
+    h.source = *sm.contents(id);
+    ParseOptions o;
+    o.keepNumberSpellings = keep;
+    CHECK(parse(sm, id, h, de, o));
+    return h.values;
+}
+
+using Spelled = std::vector<std::vector<std::string>>;
+
+}  // namespace
+
+TEST_CASE("kept number spellings describe every element of a float value", "[numbers][spellings]") {
+    // Array elements in a number run are decomposed; exponents and long mantissas, and
+    // numbers read one at a time (bare scalars), are kept as source text.
+    const std::string pad(48, ' ');   // number runs need room after them
+    CHECK(spellingsOf("Points \"P\" [1.25 -0.5 7 1e-3 +12345678.90 .5 3.]" + pad + "\n") ==
+          Spelled{{"d:125/2", "d:5/1", "d:7/0", "t:1e-3", "d:1234567890/2", "d:5/1", "d:3/0"}});
+    CHECK(spellingsOf("Translate 1.5 -2 0.12345678901234567\n" + pad) ==
+          (Spelled{{"t:1.5"}, {"t:-2"}, {"t:0.12345678901234567"}}));
+    CHECK(spellingsOf("Points \"P\" [0.123456789012345678 1 2]" + pad + "\n") ==
+          Spelled{{"t:0.123456789012345678", "d:1/0", "d:2/0"}});
+    // Without the option there are none.
+    CHECK(spellingsOf("Points \"P\" [1.25 2 3]" + pad + "\n", false) == Spelled{{"-"}});
+}
+
+TEST_CASE("kept number spellings of binary numbers", "[numbers][spellings][binary]") {
+    const std::string pad(48, ' ');
+    // A binary float array needs none (its bytes say every element is exact); binary floats
+    // and integers in a bracketed array are exact; fixed point is left to the writer.
+    using namespace std::string_literals;
+    const std::string floatArray = "Points \"P\" \310\002\077\200\000\000\100\000\000\000"s + pad + "\n";
+    CHECK(spellingsOf(floatArray) == Spelled{{"-"}});
+    const std::string mixed = "Points \"P\" [\244\077\200\000\000\200\005\205\001\200]"s + pad + "\n";
+    CHECK(spellingsOf(mixed) == Spelled{{"x", "x", "?"}});
+}

@@ -335,6 +335,10 @@ TEST_CASE("generated streams: encoders, formatter and conversions keep the reque
         CHECK(b1 == convert(a1, true));
         CHECK(transcribe(b1).text == s.expected);
         CHECK(convert(s.ascii, true) == b1);
+        // With and without the reader's number spellings, the same bytes.
+        CHECK(convert(s.ascii, true, nullptr, false) == b1);
+        CHECK(convert(s.binary, false, nullptr, false) == a1);
+        CHECK(convert(s.ascii, false) == convert(s.ascii, false, nullptr, false));
 
         for (const FormatStyle& style : {FormatStyle{}, narrow, norm}) {
             bool hasErrors = true;

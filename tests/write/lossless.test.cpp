@@ -130,10 +130,15 @@ TEST_CASE("the float/double choice agrees with comparing shortest spellings on r
             }
             in += "Translate " + lex + " 0 0\n";
             expected += "Translate " + want + " 0 0\n";
+            // In an array the reader decomposes the plain decimals for the encoder.
+            in += "Points \"P\" [" + lex + " 0 0]\n";
+            expected += "Points \"P\" [" + want + " 0 0]\n";
         }
     }
     const std::string bin = convert(in, true);
     CHECK(transcribe(bin).text == transcribe(in).text);
+    CHECK(convert(in, true, nullptr, false) == bin);   // the same choices from the text alone
+    CHECK(convert(in, false) == expected);
     const std::string back = convert(bin, false);
     // Compare line by line for a readable failure.
     std::size_t a = 0, b = 0, mismatches = 0;

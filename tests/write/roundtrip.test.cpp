@@ -94,6 +94,10 @@ TEST_CASE("corpus: ascii -> binary -> ascii -> binary keeps the request stream b
         CHECK(b2 == b1);   // nothing is lost on the way through ASCII, not even doubles
         const std::string a0 = convert(bytes, false);
         CHECK(transcribe(a0).text == original.text);
+        // The reader's number spellings lead to exactly the choices the text leads to.
+        CHECK(convert(bytes, true, nullptr, false) == b1);
+        CHECK(convert(bytes, false, nullptr, false) == a0);
+        CHECK(convert(b1, false, nullptr, false) == a1);
     }
     CHECK(converted > 100);
 }

@@ -158,6 +158,12 @@ conv_round_trip)
     [ "$(head -c 2 z.rib | od -An -tx1 | tr -d ' ')" = "1f8b" ] || fail "not gzip"
     "$RIBCONV" z.rib | cmp -s - canon.rib || fail "gzip round trip"
     "$RIBCONV" --binary - < "$CORPUS/messy.rib" | "$RIBCONV" - | cmp -s - canon.rib || fail "stdin/stdout"
+    # Streamed inputs (a pipe, gzip) keep the precision a float cannot hold, as files do.
+    printf 'Points "P" [0.1000000001 0 0 1.00000001e-05 2 3]\nTranslate 0.1000000001 0 0\n' > precise.rib
+    gzip -c precise.rib > precise.rib.gz
+    for input in "- < precise.rib" "precise.rib.gz" "precise.rib"; do
+        eval "\"\$RIBCONV\" --binary $input" | "$RIBCONV" - | cmp -s - precise.rib || fail "doubles lost from $input"
+    done
     "$RIBCONV" --indent 0 "$CORPUS/messy.rib" | grep -q '^Sphere 1 -1 1 360$' || fail "--indent 0"
     "$RIBCONV" --binary --no-integer-floats "$CORPUS/messy.rib" > floats.ribb || fail "--no-integer-floats"
     [ "$(wc -c < floats.ribb)" -gt "$(wc -c < scene.ribb)" ] || fail "--no-integer-floats did not change the encoding"

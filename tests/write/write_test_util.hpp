@@ -40,7 +40,10 @@ inline Transcript transcribe(std::string_view bytes, bool comments = true) {
 }
 
 /// Converts in-memory RIB through parse() and an encoder (with the lossless number choice).
-inline std::string convert(std::string_view bytes, bool binary, std::size_t* errors = nullptr) {
+/// `keepSpellings`: the reader hands over each number's spelling, as in ribconv; without
+/// them the encoders read the numbers' text again (and must choose the same).
+inline std::string convert(std::string_view bytes, bool binary, std::size_t* errors = nullptr,
+                           bool keepSpellings = true) {
     SourceManager sm;
     CollectingSink sink;
     DiagnosticEngine diags(sink, sm);
@@ -53,7 +56,9 @@ inline std::string convert(std::string_view bytes, bool binary, std::size_t* err
     Encoder& enc = binary ? static_cast<Encoder&>(bin) : static_cast<Encoder&>(ascii);
     enc.setSourceText(&text);
     Writer w(enc);
-    parse(sm, id, w, diags);
+    ParseOptions options;
+    options.keepNumberSpellings = keepSpellings;
+    parse(sm, id, w, diags, options);
     enc.finish();
     if (errors) *errors = diags.errorCount();
     return out;

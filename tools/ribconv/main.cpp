@@ -118,12 +118,7 @@ int main(int argc, char** argv) {
     rib::DiagnosticEngine diags(textSink, sources);
     rib::FileId file;
     if (input == "-") {
-        file = sources.openStdin();
-        std::string err;
-        if (!sources.contents(file, &err)) {   // kept whole for the lossless number choice
-            std::cerr << "ribconv: error: cannot read standard input: " << err << "\n";
-            return kExitUsage;
-        }
+        file = sources.openStdin();   // streamed: the request being written stays resident
     } else {
         rib::OpenError err;
         std::optional<rib::FileId> id = sources.open(input, &err);
@@ -138,6 +133,7 @@ int main(int argc, char** argv) {
     options.followArchives = inlineArchives;
     options.rawBackslashes = rawBackslashes;
     options.unsignedBinaryIntegers = unsignedInts;
+    options.keepNumberSpellings = true;   // the encoders' float-or-double choice without re-reading
     for (const auto& p : archivePaths) options.search.extraPaths.emplace_back(p);
 
     rib::SourceText text(sources);

@@ -506,11 +506,12 @@ std::optional<std::string_view> SourceManager::contents(FileId id, std::string* 
     return std::string_view(*e.decoded);
 }
 
-std::optional<std::string_view> SourceManager::lineText(const SourceRange& range) const {
-    if (!range.valid() || range.file >= m_entries.size() || range.isBinary()) return std::nullopt;
-    const Entry& e = *m_entries[range.file];
-    std::string_view buf;
-    std::uint64_t base = 0;
+namespace {
+
+/// The bytes of an input available without reading: the whole input, or the window of the
+/// stream reading it, which starts at absolute offset `base`. False if there are none.
+bool residentBuffer(const auto& e, std::string_view& buf, std::uint64_t& base) {   // an Entry
+    base = 0;
     if (e.decoded) {
         buf = *e.decoded;
     } else if (e.kind == Kind::Mapped) {
@@ -521,8 +522,27 @@ std::optional<std::string_view> SourceManager::lineText(const SourceRange& range
         buf = e.activeWindow;
         base = e.activeBase;
     } else {
-        return std::nullopt;
+        return false;
     }
+    return true;
+}
+
+}  // namespace
+
+std::optional<std::string_view> SourceManager::residentBytes(const SourceRange& range) const {
+    if (!range.valid() || range.file >= m_entries.size() || range.end < range.begin) return std::nullopt;
+    std::string_view buf;
+    std::uint64_t base = 0;
+    if (!residentBuffer(*m_entries[range.file], buf, base)) return std::nullopt;
+    if (range.begin < base || range.end - base > buf.size()) return std::nullopt;
+    return buf.substr(static_cast<std::size_t>(range.begin - base), static_cast<std::size_t>(range.end - range.begin));
+}
+
+std::optional<std::string_view> SourceManager::lineText(const SourceRange& range) const {
+    if (!range.valid() || range.file >= m_entries.size() || range.isBinary()) return std::nullopt;
+    std::string_view buf;
+    std::uint64_t base = 0;
+    if (!residentBuffer(*m_entries[range.file], buf, base)) return std::nullopt;
     if (range.begin < base || range.begin > base + buf.size()) return std::nullopt;
     std::size_t pos = static_cast<std::size_t>(range.begin - base);
     std::size_t b = pos;

@@ -395,7 +395,10 @@ std::string GltfImporter::meshKey(int node) const {
     const auto& n = m.nodes[static_cast<std::size_t>(node)];
     std::string key = std::to_string(n.mesh);
     if (!n.weights.empty())
-        for (double w : n.weights) key += ":" + std::to_string(w);
+        for (double w : n.weights) {
+            key += ':';   // (not ":" + to_string: g++ 12 -O3 warns falsely on that, PR 105329)
+            key += std::to_string(w);
+        }
     return key;
 }
 

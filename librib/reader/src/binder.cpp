@@ -24,8 +24,18 @@ void Binder::reset() {
     m_inArray = false;
     m_raws.clear();
     m_floats.clear();
+    m_spellings.clear();
     m_ints.clear();
     m_strs.clear();
+}
+
+NumberSpelling Binder::tokenSpelling(const Token& t) {
+    // Binary floats and integers are the float exactly; binary fixed point and doubles are
+    // read from their bytes. ASCII numbers come here one at a time only outside number runs
+    // (scalars, the ends of windows): where their text is.
+    if (!t.binary) return NumberSpelling::text(t.begin, t.end - t.begin);
+    if (t.kind == TokenKind::Integer || t.binaryCode == 0244) return NumberSpelling::exact();
+    return NumberSpelling::unknown();
 }
 
 void Binder::start(const Token& name, FileId file) {
@@ -55,7 +65,7 @@ void Binder::add(const Token& t, const Lexer& lexer, FileId file) {
                     error(DiagCode::MixedArray, t.range(file), "array mixes strings and numbers");
                     return;
                 }
-                m_floats.push_back(t.f);
+                pushFloat(t);
                 if (m_cur.kind != RawKind::FloatArray) {
                     m_ints.push_back(t.i);
                     m_cur.kind = RawKind::IntArray;
@@ -71,7 +81,7 @@ void Binder::add(const Token& t, const Lexer& lexer, FileId file) {
                 r.intFirst = static_cast<std::uint32_t>(m_ints.size());
                 r.count = 1;
                 r.range = t.range(file);
-                m_floats.push_back(t.f);
+                pushFloat(t);
                 m_ints.push_back(t.i);
                 m_raws.push_back(r);
             }
@@ -89,7 +99,7 @@ void Binder::add(const Token& t, const Lexer& lexer, FileId file) {
                     m_ints.resize(m_cur.intFirst);
                     m_cur.kind = RawKind::FloatArray;
                 }
-                m_floats.push_back(t.f);
+                pushFloat(t);
                 ++m_cur.count;
                 m_cur.binaryReal |= t.fixedPoint;
             } else {
@@ -100,7 +110,7 @@ void Binder::add(const Token& t, const Lexer& lexer, FileId file) {
                 r.intFirst = static_cast<std::uint32_t>(m_ints.size());
                 r.count = 1;
                 r.range = t.range(file);
-                m_floats.push_back(t.f);
+                pushFloat(t);
                 m_raws.push_back(r);
             }
             return;
@@ -152,11 +162,13 @@ void Binder::add(const Token& t, const Lexer& lexer, FileId file) {
             Raw r;
             r.kind = RawKind::FloatArray;
             r.binaryReal = true;
+            r.floatArrayToken = true;
             r.numFirst = static_cast<std::uint32_t>(m_floats.size());
             r.intFirst = static_cast<std::uint32_t>(m_ints.size());
             r.count = t.valueSize;
             r.range = t.range(file);
             lexer.appendFloatArray(t, m_floats);
+            if (m_keepSpellings) m_spellings.resize(m_floats.size());   // kept in step, never read
             m_raws.push_back(r);
             return;
         }
@@ -167,7 +179,8 @@ void Binder::add(const Token& t, const Lexer& lexer, FileId file) {
 void Binder::bulk(Lexer& lexer) {
     if (!m_inArray || m_errored || m_cur.kind == RawKind::StringArray) return;
     const bool intsActive = m_cur.kind != RawKind::FloatArray;
-    const Lexer::NumberRun run = lexer.numberRun(m_floats, m_ints, intsActive);
+    const Lexer::NumberRun run = m_keepSpellings ? lexer.numberRun(m_floats, m_ints, intsActive, m_spellings)
+                                                 : lexer.numberRun(m_floats, m_ints, intsActive);
     if (run.count == 0) return;
     m_cur.count += run.count;
     m_cur.binaryReal |= run.binaryReal;
@@ -227,7 +240,10 @@ Value Binder::scalarValue(const Raw& x, ValueType type) const {
         case ValueType::Int:
         case ValueType::IntArray: v.ints = {m_ints.data() + x.intFirst, x.count}; break;
         case ValueType::Float:
-        case ValueType::FloatArray: v.floats = {m_floats.data() + x.numFirst, x.count}; break;
+        case ValueType::FloatArray:
+            v.floats = {m_floats.data() + x.numFirst, x.count};
+            v.spellings = spellingsOf(x, x.count);
+            break;
         case ValueType::String:
         case ValueType::StringArray: v.strings = {m_views.data() + x.strFirst, x.count}; break;
         case ValueType::EmptyArray: break;
@@ -342,7 +358,10 @@ bool Binder::bindArg(const RequestInfo& info, const ArgSpec& spec, std::size_t& 
         case ArgKind::FloatArray:
             if (x.numeric() || x.kind == RawKind::EmptyArray) {
                 Value v = scalarValue(x, ValueType::FloatArray);
-                if (x.kind == RawKind::EmptyArray) v.floats = {};
+                if (x.kind == RawKind::EmptyArray) {
+                    v.floats = {};
+                    v.spellings = {};
+                }
                 m_values.push_back(v);
                 ++r;
                 return true;
@@ -399,6 +418,7 @@ bool Binder::bindArg(const RequestInfo& info, const ArgSpec& spec, std::size_t& 
                 v.type = ValueType::FloatArray;
                 v.range = SourceRange::join(x.range, m_raws[k - 1].range);
                 v.floats = {m_floats.data() + x.numFirst, n};
+                v.spellings = spellingsOf(x, n);
                 m_values.push_back(v);
                 r = k;
                 return true;

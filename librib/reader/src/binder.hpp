@@ -23,6 +23,7 @@ struct Raw {
     RawKind kind = RawKind::EmptyArray;
     bool overflow = false;     ///< an integer literal does not fit 32 bits
     bool binaryReal = false;   ///< an element came from a binary fixed-point/float token
+    bool floatArrayToken = false;   ///< one binary float array (0310-0313): every float exact
     std::uint32_t numFirst = 0;
     std::uint32_t intFirst = 0;
     std::uint32_t strFirst = 0;
@@ -54,6 +55,12 @@ public:
         m_ints.reserve(std::size_t{1} << 18);
     }
 
+    /// Keep each number's spelling for the float values (ParseOptions::keepNumberSpellings).
+    void keepSpellings(bool on) {
+        m_keepSpellings = on;
+        if (on) m_spellings.reserve(m_floats.capacity());
+    }
+
     void reset();
     void start(const Token& name, FileId file);
     void startUnknown();   ///< an unknown request: swallow its tokens
@@ -82,6 +89,17 @@ private:
     bool tailStarts(const ArgSpec& spec, const Raw& x) const;
     bool bindParam(std::size_t r);
     Value scalarValue(const Raw& x, ValueType type) const;
+    /// The spelling of a number token, for m_spellings.
+    static NumberSpelling tokenSpelling(const Token& t);
+    void pushFloat(const Token& t) {
+        m_floats.push_back(t.f);
+        if (m_keepSpellings) m_spellings.push_back(tokenSpelling(t));
+    }
+    std::span<const NumberSpelling> spellingsOf(const Raw& x, std::uint32_t count) const {
+        // A binary float array needs no spellings: writers see that from its bytes at once.
+        if (!m_keepSpellings || x.floatArrayToken) return {};
+        return {m_spellings.data() + x.numFirst, count};
+    }
     /// Converts an all-integral real value to integers (with a warning); false if not integral.
     bool integralInts(const Raw& x, Value& out);
     std::string expectation(const RequestInfo& info) const;
@@ -97,6 +115,8 @@ private:
     Raw m_cur;
     std::vector<Raw> m_raws;
     std::vector<float> m_floats;
+    std::vector<NumberSpelling> m_spellings;   // in step with m_floats when m_keepSpellings
+    bool m_keepSpellings = false;
     std::vector<std::int32_t> m_ints;
     std::vector<StrRef> m_strs;
     std::vector<std::string_view> m_views;

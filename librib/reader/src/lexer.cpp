@@ -407,6 +407,8 @@ struct ShortNumber {
     std::int32_t i;   // integers
     float f;
     bool real;
+    std::uint64_t digits;      // the spelling: every digit, the point removed
+    unsigned fractionDigits;   // how many of them follow the point
 };
 
 /// The result of a short form once its digits are known: m (all digits, the point removed)
@@ -419,6 +421,8 @@ struct ShortNumber {
                                                      const char* end, ShortNumber& out) {
     out.end = end;
     out.real = real;
+    out.digits = m;
+    out.fractionDigits = n2;
     if (!real) {
         const std::uint64_t limit = neg ? (std::uint64_t{1} << 31) : (std::uint64_t{1} << 31) - 1;
         if (m > limit) return false;   // scanNumber reports the overflow
@@ -737,19 +741,29 @@ struct BlockMasks {
 // number's load). A token of the block that is not a plain decimal (a bracket, an exponent,
 // a long or glued token) leaves it to the number-at-a-time loop below.
 
-template <bool kSpans>
+template <bool kSpans, bool kSpellings>
 Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
-                                   std::vector<NumberSpan>* spans) {
+                                   std::vector<NumberSpan>* spans, std::vector<NumberSpelling>* spellings) {
+    static_assert(!(kSpans && kSpellings));
     NumberRun run;
     const char* q = m_data + (m_pos - m_base);
     const char* const end = m_data + m_size;
     // Outputs are written through raw pointers into vectors grown in chunks and trimmed on
-    // return: no per-number capacity check beyond one compare.
+    // return: no per-number capacity check beyond one compare. Spellings go in step with
+    // the floats (same index), so the float pointer's check covers them.
     constexpr std::size_t kChunk = 512;
     std::size_t nf = floats.size(), ni = ints.size();
+    [[maybe_unused]] NumberSpelling* pout = nullptr;
     auto grow = [&]() {
         floats.resize(nf + kChunk);
         if (intsActive) ints.resize(ni + kChunk);
+        if constexpr (kSpellings) {
+            spellings->resize(nf + kChunk);
+            pout = spellings->data() + nf;
+        }
+    };
+    [[maybe_unused]] auto spell = [&](NumberSpelling s) {
+        if constexpr (kSpellings) *pout++ = s;
     };
     // No capacity until the first number: a run that stops at once (the usual case between
     // the binary tokens of an array) costs no allocation or memset.
@@ -812,6 +826,7 @@ Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::
                     break;
                 }
                 *fout++ = sn.f;
+                spell(NumberSpelling::decimal(sn.digits, sn.fractionDigits));
                 if (sn.real) {
                     takeInts = false;
                     run.real = true;
@@ -887,6 +902,7 @@ Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::
                 word = __builtin_bswap32(word);
                 if (code == 0244) {
                     *fout++ = std::bit_cast<float>(word);
+                    spell(NumberSpelling::exact());
                     b += 5;
                     takeInts = false;
                     run.real = true;
@@ -904,10 +920,12 @@ Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::
                     b += 1 + width;
                     if (fraction == 0) {
                         *fout++ = static_cast<float>(v);
+                        spell(NumberSpelling::exact());
                         if (takeInts) *iout++ = static_cast<std::int32_t>(v);
                     } else {
                         *fout++ = static_cast<float>(static_cast<double>(v) /
                                                      static_cast<double>(std::uint64_t{1} << (8 * fraction)));
+                        spell(NumberSpelling::unknown());   // fixed point: the writer reads its bytes
                         takeInts = false;
                         run.real = true;
                         run.binaryReal = true;
@@ -926,6 +944,7 @@ Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::
         ShortNumber sn;
         if (scanShortNumber(w, m_data, sn)) {
             *fout++ = sn.f;
+            spell(NumberSpelling::decimal(sn.digits, sn.fractionDigits));
             if (sn.real) {
                 takeInts = false;
                 run.real = true;
@@ -949,6 +968,7 @@ Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::
         const Scan sc = scanNumber(w, end, t);
         if (sc != Scan::Done || t.kind == TokenKind::Invalid || t.overflow) break;
         *fout++ = t.f;
+        spell(NumberSpelling::text(m_pos, t.end - m_pos));   // exponents, long mantissas
         if (t.kind == TokenKind::Real) {
             run.real = true;
             takeInts = false;
@@ -969,18 +989,23 @@ Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::
     m_line = line;
     m_lineStart = lineStart;
     floats.resize(static_cast<std::size_t>(fout - floats.data()));
-
+    if constexpr (kSpellings) spellings->resize(floats.size());
     if (intsActive) ints.resize(static_cast<std::size_t>(iout - ints.data()));
     return run;
 }
 
 Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive) {
-    return runNumbers<false>(floats, ints, intsActive, nullptr);
+    return runNumbers<false, false>(floats, ints, intsActive, nullptr, nullptr);
 }
 
 Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
                                   std::vector<NumberSpan>& spans) {
-    return runNumbers<true>(floats, ints, intsActive, &spans);
+    return runNumbers<true, false>(floats, ints, intsActive, &spans, nullptr);
+}
+
+Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+                                  std::vector<NumberSpelling>& spellings) {
+    return runNumbers<false, true>(floats, ints, intsActive, nullptr, &spellings);
 }
 
 

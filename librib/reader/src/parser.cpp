@@ -90,6 +90,7 @@ public:
         : m_sources(sources), m_handler(handler), m_diags(diags), m_options(options), m_search(options.search),
           m_binder(m_decls, [this](DiagCode c, const SourceRange& r, std::string m) { report(c, r, std::move(m)); }) {
         m_errorBase = diags.errorCount();
+        m_binder.keepSpellings(options.keepNumberSpellings);
     }
 
     void parseFile(FileId file, const SourceRange& includedFrom, bool top);

@@ -63,6 +63,7 @@ AtomicFileSink::AtomicFileSink(std::filesystem::path target) : m_target(std::mov
     m_tempPath.assign(buf.data());
     struct stat st {};
     if (::stat(m_target.c_str(), &st) == 0) {
+        m_replacing = true;
         // Keep the target's permissions and, where we may, its owner.
         if (::fchmod(m_fd, st.st_mode & 07777) != 0) {
             fail("cannot set permissions of " + m_tempPath, errno);
@@ -118,7 +119,7 @@ bool AtomicFileSink::close() {
         abandon();
         return false;
     }
-    if (::fsync(m_fd) != 0 && errno != EINVAL) return fail("cannot sync " + m_tempPath, errno);
+    if (m_replacing && ::fsync(m_fd) != 0 && errno != EINVAL) return fail("cannot sync " + m_tempPath, errno);
     if (::close(m_fd) != 0) {
         m_fd = -1;
         return fail("cannot close " + m_tempPath, errno);

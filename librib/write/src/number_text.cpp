@@ -170,6 +170,13 @@ struct Decimal {
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
+constexpr std::uint64_t kPow10u64[] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
+                                       10000000ull, 100000000ull, 1000000000ull, 10000000000ull,
+                                       100000000000ull, 1000000000000ull, 10000000000000ull,
+                                       100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+                                       100000000000000000ull, 1000000000000000000ull,
+                                       10000000000000000000ull};
+
 Decimal decompose(std::string_view s) {
     Decimal d;
     std::size_t i = 0, n = s.size();
@@ -301,13 +308,15 @@ bool isShortest(std::uint64_t digits, int count, int step, float f) {
     std::memcpy(&above, &ulpBits, sizeof above);
     // Just above a power of two the spacing below is half the spacing above.
     double below = (bits & 0x7FFFFFu) == 0 && e > 1 ? above / 2 : above;
-    const double p10 = kPow10[static_cast<std::size_t>(step - kPow10Min)];
-    const double r = std::fabs(static_cast<double>(f)) / p10;   // f in units of 10^step
+    // Multiplying by 10^-step (exact up to 10^22) rather than dividing by the inexact 10^step.
+    if (-step - kPow10Min >= static_cast<int>(kPow10.size())) return false;
+    const double units = kPow10[static_cast<std::size_t>(-step - kPow10Min)];
+    const double r = std::fabs(static_cast<double>(f)) * units;   // f in units of 10^step
     constexpr double kMargin = 1e-5;
     if (!(std::fabs(r - static_cast<double>(digits)) < 0.5 - kMargin)) return false;   // (b)
     // (a): L = digits lies in [lo, hi] and is no multiple of 10 (no trailing zeros), so the
     // multiples of 10 next to it on either side must both lie outside.
-    const double lo = r - below / 2 / p10, hi = r + above / 2 / p10;
+    const double lo = r - below * 0.5 * units, hi = r + above * 0.5 * units;
     const std::uint64_t m0 = digits - digits % 10;
     return static_cast<double>(m0) < lo - kMargin && static_cast<double>(m0 + 10) > hi + kMargin;
 }
@@ -376,6 +385,57 @@ bool quickNoDouble(std::string_view lex, float f) {
 }
 
 }  // namespace
+
+int decimalNeedsDouble(std::uint64_t significand, unsigned fractionDigits, float f, double& d) {
+    std::uint64_t digits = significand;
+    // At most 6 digits (FLT_DIG) survive a float; a plain decimal of at most 16 characters
+    // lies far inside the float range.
+    if (digits < 1000000) return 0;
+    int step = -static_cast<int>(fractionDigits);
+    while (digits % 10 == 0) {   // trailing zeros are not significant
+        digits /= 10;
+        ++step;
+    }
+    if (digits < 1000000) return 0;
+    int count = 7;   // significant digits: digits < 10^count
+    while (count < 19 && digits >= kPow10u64[count]) ++count;
+    if (isShortest(digits, count, step, f)) return 0;
+    // The exact decision, as needsDouble makes it from the text. With at most 15 digits the
+    // decimal is its double's shortest spelling (DBL_DIG), so a double is needed exactly
+    // when the float's shortest digits differ from the written ones.
+    if (count > 15 || step < -22 || step > 22) return -1;
+    const double p10 = kPow10[static_cast<std::size_t>((step < 0 ? -step : step) - kPow10Min)];
+    const double v = step < 0 ? static_cast<double>(digits) / p10 : static_cast<double>(digits) * p10;
+    // The reader's float must not change, and a float that is the value exactly needs nothing.
+    if (static_cast<float>(v) != std::fabs(f) || static_cast<double>(std::fabs(f)) == v) return 0;
+    const auto shortest = fmt::detail::dragonbox::to_decimal(std::fabs(f));
+    std::uint64_t fd = shortest.significand;
+    int fe = shortest.exponent;
+    while (fd != 0 && fd % 10 == 0) {
+        fd /= 10;
+        ++fe;
+    }
+    if (fd == digits && fe == step) return 0;
+    d = std::signbit(f) ? -v : v;
+    return 1;
+}
+
+NumberItem lexemeItem(std::string_view lex) {
+    NumberItem it;
+    it.kind = NumberItem::Lexeme;
+    it.lex = lex;
+    const char* p = lex.data();
+    std::uint64_t digits = 0;
+    int count = 0, step = 0;
+    const int quick = classifyLexeme(p, lex.data() + lex.size(), digits, count, step);
+    if (p == lex.data() + lex.size()) {
+        it.quick = static_cast<std::uint8_t>(quick);
+        it.count = static_cast<std::int16_t>(count);
+        it.step = step;
+        it.digits = digits;
+    }
+    return it;
+}
 
 bool sameDecimal(std::string_view a, std::string_view b) {
     return equalDecimal(decompose(a), decompose(b));

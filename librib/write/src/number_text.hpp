@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+
 namespace rib::detail {
 
 /// Writes the shortest round-trip spelling of `f` at `p` (room for 32 chars); returns the end.
@@ -42,6 +43,15 @@ bool scanNumbers(std::string_view text, std::vector<NumberItem>& out, std::size_
 /// Whether the element needs a double to keep its value, given the float the reader made of
 /// it; if so `d` is the double to write (it narrows to `f`).
 bool needsDouble(const NumberItem& item, float f, double& d);
+
+/// needsDouble for a plain decimal the reader decomposed (NumberSpelling::decimal): the
+/// `significand` with `fractionDigits` digits after the point, read as `f`. Returns 0 (a
+/// float keeps it), 1 (a double is needed: `d`) or -1 (undecided: ask needsDouble with the
+/// number's text).
+int decimalNeedsDouble(std::uint64_t significand, unsigned fractionDigits, float f, double& d);
+
+/// A Lexeme item for needsDouble, decomposed as scanNumbers does.
+NumberItem lexemeItem(std::string_view lex);
 
 /// Whether the decimal values of two spellings are equal (`1.0` == `1` == `1e0`).
 bool sameDecimal(std::string_view a, std::string_view b);

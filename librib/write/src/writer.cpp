@@ -14,24 +14,6 @@ namespace rib {
 // ---------------------------------------------------------------------------------------
 // Shared pieces
 
-std::string_view SourceText::text(const SourceRange& range) {
-    if (!range.valid() || range.end < range.begin) return {};
-    if (range.file >= m_state.size()) {
-        m_state.resize(range.file + 1, 0);
-        m_cache.resize(range.file + 1);
-    }
-    if (m_state[range.file] == 0) {
-        std::optional<std::string_view> c = m_sources.contents(range.file);
-        m_state[range.file] = c ? 1 : 2;
-        if (c) m_cache[range.file] = *c;
-    }
-    if (m_state[range.file] != 1) return {};
-    std::string_view all = m_cache[range.file];
-    if (range.end > all.size()) return {};
-    return all.substr(static_cast<std::size_t>(range.begin),
-                      static_cast<std::size_t>(range.end - range.begin));
-}
-
 void Encoder::raw(std::string_view bytes) {
     m_buf.append(bytes);
     maybeFlush();
@@ -119,6 +101,40 @@ bool loadItems(SourceText* text, const Value& v, std::vector<detail::NumberItem>
 
 thread_local std::vector<detail::NumberItem> t_items;
 
+/// Decides element by element whether a float value's numbers need doubles to keep their
+/// written decimal values: from the reader's spellings where it kept them (no second pass
+/// over the text), else from the value's source text, scanned once when first needed.
+class DoubleChoice {
+public:
+    DoubleChoice(SourceText* text, const Value& v) : m_text(text), m_value(v) {
+        m_spelled = !v.spellings.empty() && v.spellings.size() == v.floats.size();
+    }
+    /// Whether element k needs a double; if so `d` is that double.
+    bool needsDouble(std::size_t k, double& d) {
+        const float f = m_value.floats[k];
+        if (m_spelled) {
+            const NumberSpelling s = m_value.spellings[k];
+            if (s.isExact()) return false;
+            if (s.isDecimal()) {
+                const int r = detail::decimalNeedsDouble(s.significand(), s.fractionDigits(), f, d);
+                if (r >= 0) return r == 1;
+            } else if (s.isText() && m_text) {
+                const std::uint64_t begin = s.textOffset();
+                const std::string_view lex = m_text->text({m_value.range.file, 0, 0, begin, begin + s.textLength()});
+                if (!lex.empty()) return detail::needsDouble(detail::lexemeItem(lex), f, d);
+            }
+        }
+        if (m_scanned == 0) m_scanned = loadItems(m_text, m_value, t_items) ? 1 : 2;
+        return m_scanned == 1 && detail::needsDouble(t_items[k], f, d);
+    }
+
+private:
+    SourceText* m_text;
+    const Value& m_value;
+    bool m_spelled = false;
+    int m_scanned = 0;   // 0 not yet, 1 t_items holds the value's items, 2 unavailable
+};
+
 bool bareFloats(const Call& c, std::size_t i, const Value& v) {
     const RequestInfo& info = c.info();
     if (i >= info.args.size()) return false;
@@ -161,7 +177,7 @@ namespace {
 /// `forceReal`: the reader keeps this value as lexed (an undeclared parameter), so at least
 /// one element must be spelled as a real for the value to stay a float.
 void appendAsciiFloats(ByteBuffer& out, SourceText* text, const Value& v, bool brackets, bool forceReal) {
-    bool have = loadItems(text, v, t_items);
+    DoubleChoice choice(text, v);
     const std::size_t n = v.floats.size();
     // Numbers are printed straight into the output (room for the longest spelling of each,
     // a space, brackets and a ".0"), and only what was written is kept.
@@ -173,8 +189,7 @@ void appendAsciiFloats(ByteBuffer& out, SourceText* text, const Value& v, bool b
         if (k) *p++ = ' ';
         char* b = p;
         double d = 0;
-        p = have && detail::needsDouble(t_items[k], v.floats[k], d) ? detail::putDoubleChars(p, d)
-                                                                     : detail::putFloatChars(p, v.floats[k]);
+        p = choice.needsDouble(k, d) ? detail::putDoubleChars(p, d) : detail::putFloatChars(p, v.floats[k]);
         if (k == 0) firstEnd = p;
         if (forceReal && !anyReal)
             anyReal = std::string_view(b, static_cast<std::size_t>(p - b)).find_first_of(".e") != std::string_view::npos;
@@ -356,7 +371,7 @@ void BinaryEncoder::putDouble(double d) {
 }
 
 void BinaryEncoder::putFloats(const Value& v, bool bare, bool floatContext) {
-    bool have = loadItems(m_text, v, t_items);
+    DoubleChoice choice(m_text, v);
     const bool compact = floatContext && m_style.integerFloats;
     auto smallInt = [&](float f) -> std::int32_t {
         if (!compact || !(f >= 0 && f <= 32767) || f != static_cast<float>(static_cast<std::int32_t>(f)) ||
@@ -369,7 +384,7 @@ void BinaryEncoder::putFloats(const Value& v, bool bare, bool floatContext) {
     bool anyDouble = false;
     double d = 0;
     for (std::size_t k = 0; k < v.floats.size(); ++k) {
-        if (have && detail::needsDouble(t_items[k], v.floats[k], d)) {
+        if (choice.needsDouble(k, d)) {
             anyDouble = true;
             mixed += 9;
         } else {
@@ -395,7 +410,7 @@ void BinaryEncoder::putFloats(const Value& v, bool bare, bool floatContext) {
     if (!bare) m_buf.push_back('[');
     for (std::size_t k = 0; k < n; ++k) {
         std::int32_t i;
-        if (anyDouble && detail::needsDouble(t_items[k], v.floats[k], d))
+        if (anyDouble && choice.needsDouble(k, d))
             putDouble(d);
         else if ((i = smallInt(v.floats[k])) >= 0)
             putInt(i);

@@ -102,6 +102,11 @@ public:
     /// SourceManager's lifetime. Returns nullopt and sets `error` if reading failed.
     std::optional<std::string_view> contents(FileId, std::string* error = nullptr);
 
+    /// The bytes of `range` when they are available without reading anything: always for
+    /// mapped, in-memory and fully decoded inputs; for a streamed input while they are in the
+    /// current window of the stream reading it (a request being handled always is).
+    std::optional<std::string_view> residentBytes(const SourceRange& range) const;
+
     /// The text of the source line containing `range.begin`, when those bytes are
     /// available without re-reading (always for whole-buffer inputs); for snippets.
     std::optional<std::string_view> lineText(const SourceRange& range) const;

@@ -28,6 +28,39 @@ enum class ValueType : std::uint8_t {
 };
 std::string_view toString(ValueType);
 
+/// How one number of a float value was written, when the reader was asked to keep it
+/// (ParseOptions::keepNumberSpellings): the writers use it to choose between float and
+/// double losslessly without reading the whole value's source text again. Packed in 64
+/// bits, the low six saying which form:
+/// - a plain decimal: its significand (every digit written, the point removed, below
+///   10^16) and how many of those digits followed the point (0-16);
+/// - exact: the float is the number (a binary float or integer);
+/// - text: where the spelling is in the source (exponents, long numbers), as an absolute
+///   offset below 2^44 and a length below 2^14;
+/// - unknown: none of these (binary fixed point and doubles: the writer reads the bytes).
+struct NumberSpelling {
+    std::uint64_t bits = kUnknown;
+
+    static constexpr std::uint64_t kText = 61, kExact = 62, kUnknown = 63;
+    static NumberSpelling decimal(std::uint64_t significand, unsigned fractionDigits) {
+        return {(significand << 6) | fractionDigits};
+    }
+    static NumberSpelling exact() { return {kExact}; }
+    static NumberSpelling unknown() { return {kUnknown}; }
+    static NumberSpelling text(std::uint64_t offset, std::uint64_t length) {
+        if (offset >= (std::uint64_t{1} << 44) || length >= (std::uint64_t{1} << 14)) return unknown();
+        return {(offset << 20) | (length << 6) | kText};
+    }
+
+    bool isDecimal() const { return (bits & 63) <= 16; }
+    bool isExact() const { return (bits & 63) == kExact; }
+    bool isText() const { return (bits & 63) == kText; }
+    std::uint64_t significand() const { return bits >> 6; }                         ///< isDecimal()
+    unsigned fractionDigits() const { return static_cast<unsigned>(bits & 63); }    ///< isDecimal()
+    std::uint64_t textOffset() const { return bits >> 20; }                         ///< isText()
+    std::uint64_t textLength() const { return (bits >> 6) & ((1u << 14) - 1); }     ///< isText()
+};
+
 /// One positional argument or parameter value. Exactly one of ints/floats/strings is
 /// populated (for a scalar, a span of one element). Strings are decoded (escapes applied).
 struct Value {
@@ -36,6 +69,8 @@ struct Value {
     std::span<const std::int32_t> ints;
     std::span<const float> floats;
     std::span<const std::string_view> strings;
+    /// One per element of `floats` when the reader keeps number spellings; empty otherwise.
+    std::span<const NumberSpelling> spellings;
 
     bool isArray() const {
         return type == ValueType::IntArray || type == ValueType::FloatArray ||

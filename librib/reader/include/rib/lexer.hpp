@@ -18,6 +18,7 @@
 #include "rib/diagnostics.hpp"
 #include "rib/request.hpp"
 #include "rib/source.hpp"
+#include "rib/value.hpp"
 
 namespace rib {
 
@@ -115,6 +116,11 @@ public:
     NumberRun numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
                         std::vector<NumberSpan>& spans);
 
+    /// numberRun that also appends to `spellings` how each number was written (in step with
+    /// `floats`, which must be the same size on entry): ParseOptions::keepNumberSpellings.
+    NumberRun numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+                        std::vector<NumberSpelling>& spellings);
+
     /// One past the last resident byte of the window (absolute offset).
     std::uint64_t windowEnd() const { return m_base + m_size; }
 
@@ -150,9 +156,9 @@ public:
 
 private:
     enum class Scan : std::uint8_t { Done, NeedMore, Skip };
-    template <bool kSpans>
+    template <bool kSpans, bool kSpellings>
     NumberRun runNumbers(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
-                         std::vector<NumberSpan>* spans);
+                         std::vector<NumberSpan>* spans, std::vector<NumberSpelling>* spellings);
     bool refill();
     void syncWindow();
     Scan scanNumber(const char* p, const char* end, Token& t);

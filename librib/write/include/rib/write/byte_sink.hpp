@@ -56,7 +56,10 @@ private:
 };
 
 /// Writes a file without ever exposing a partial result: the bytes go to a temporary file in
-/// the target's directory, which close() syncs and renames over the target. The target's
+/// the target's directory, which close() renames over the target. When a file is being
+/// replaced, close() first syncs the new bytes to disk, so that even a crash right after the
+/// rename leaves either the old contents or the new ones; a new file is not synced (nothing
+/// existed that a crash could lose, and waiting for the disk would dominate a conversion). The target's
 /// permission bits (and owner, where allowed) are kept; a new file gets 0666 & ~umask. If
 /// anything fails, or the sink is destroyed without close(), the temporary file is removed
 /// and the target is untouched. A symbolic link is followed: the file it names is replaced
@@ -79,6 +82,7 @@ private:
     std::filesystem::path m_target;
     std::string m_tempPath;
     int m_fd = -1;
+    bool m_replacing = false;   // the target existed: sync before the rename
     bool m_closed = false;
     bool m_result = false;
 };

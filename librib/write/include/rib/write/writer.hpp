@@ -35,19 +35,19 @@
 
 namespace rib {
 
-/// Source bytes of ranges, for the lossless number choice. Reads SourceManager::contents()
-/// of each file on first use (the whole decoded input; a mapping for plain files). For
-/// standard input call `sources.contents(file)` before parsing so the bytes are kept.
+/// Source bytes of ranges, for the lossless number choice: SourceManager::residentBytes,
+/// so a streamed input (gzip, a pipe) is never read whole; the request being written is
+/// always resident.
 class SourceText {
 public:
-    explicit SourceText(SourceManager& sources) : m_sources(sources) {}
+    explicit SourceText(const SourceManager& sources) : m_sources(sources) {}
     /// The bytes of `range`, or empty if unavailable.
-    std::string_view text(const SourceRange& range);
+    std::string_view text(const SourceRange& range) const {
+        return m_sources.residentBytes(range).value_or(std::string_view());
+    }
 
 private:
-    SourceManager& m_sources;
-    std::vector<std::string_view> m_cache;
-    std::vector<std::uint8_t> m_state;   // per file: 0 unknown, 1 cached, 2 unavailable
+    const SourceManager& m_sources;
 };
 
 /// A growable byte buffer that, unlike std::string, never zero-fills: writers reserve room
