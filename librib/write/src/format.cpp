@@ -186,6 +186,7 @@ private:
     }
     void putFlat(const Unit& u);
     void putBlock(const Unit& u, std::uint32_t lineStart);
+    void putGroups(const Unit& u, std::uint32_t elemCol, std::uint32_t arity, bool rows);
     void trackDeclare();
 
     const FormatStyle& m_style;
@@ -410,6 +411,12 @@ void Formatter::putBlock(const Unit& u, std::uint32_t lineStart) {
     const bool rows = m_style.groupArrays && u.matrix;
     const std::uint32_t width = m_style.width;
     const bool sizes = m_spelled.empty();   // token sizes are the spellings' sizes
+    if (sizes && !u.hasComment && u.elemEnd > u.elemBegin) {
+        putGroups(u, elemCol, arity, rows);
+        newline(lineStart);
+        putc(']');
+        return;
+    }
     putc('[');
     bool needNewline = true;     // the first element goes on a new line
     bool lineHasContent = false;
@@ -455,6 +462,53 @@ void Formatter::putBlock(const Unit& u, std::uint32_t lineStart) {
     flushRun();
     newline(lineStart);
     putc(']');
+}
+
+void Formatter::putGroups(const Unit& u, std::uint32_t elemCol, std::uint32_t arity, bool rows) {
+    // putBlock for the usual mesh array: no comments inside and every element spelled as in
+    // the source, so widths are token sizes. Lays out exactly as the general loop: each line
+    // starts with a group and takes the following groups while they fit (rows: one group
+    // per line). A line whose tokens lie in the source separated by single spaces is copied
+    // as one piece.
+    putc('[');
+    const ItemToken* const tokens = m_tokens;
+    const std::uint32_t width = m_style.width;
+    const std::uint32_t end = u.elemEnd;
+    for (std::uint32_t k = u.elemBegin; k < end;) {
+        newline(elemCol);
+        // The groups of this line: [k, stop).
+        std::uint32_t col = m_col, stop = k;
+        bool owned = false;
+        for (;;) {
+            const std::uint32_t n = std::min(arity, end - stop);
+            std::uint32_t groupWidth = n - 1;
+            for (std::uint32_t j = stop; j < stop + n; ++j) {
+                groupWidth += tokens[j].size;
+                owned |= (tokens[j].flags & ItemToken::Owned) != 0;
+            }
+            if (stop != k && (rows || col + 1 + groupWidth > width)) break;
+            col += (stop != k) + groupWidth;
+            stop += n;
+            if (stop == end) break;
+        }
+        const ItemToken& first = tokens[k];
+        const ItemToken& last = tokens[stop - 1];
+        const std::uint32_t lineWidth = col - m_col;
+        bool contiguous = !owned && last.offset + last.size - first.offset == lineWidth;
+        if (contiguous) {
+            const char* b = m_window + (first.offset - m_windowBase);
+            for (std::uint32_t j = k + 1; j < stop; ++j) contiguous &= b[tokens[j].offset - first.offset - 1] == ' ';
+            if (contiguous) {
+                m_out.put(std::string_view(b, lineWidth));
+                m_col = col;
+            }
+        }
+        if (!contiguous) {
+            for (std::uint32_t j = k; j < stop; ++j) putElement(j, j != k);
+            flushRun();
+        }
+        k = stop;
+    }
 }
 
 void Formatter::formatRequest(const DocumentItem& r, std::uint32_t baseCol) {
