@@ -143,8 +143,8 @@ TEST_CASE("number runs inside brackets convert exactly as std::from_chars, with 
     auto s = sm.stream(id);
     Lexer lx(*s, id);
     REQUIRE(lx.next().kind == TokenKind::ArrayBegin);
-    std::vector<float> floats;
-    std::vector<std::int32_t> ints;
+    FloatBuffer floats;
+    IntBuffer ints;
     std::size_t got = 0;
     while (got < static_cast<std::size_t>(kCount)) {
         const Lexer::NumberRun run = lx.numberRun(floats, ints, false);
@@ -189,8 +189,8 @@ RunValues lexNumberRuns(const std::string& text, LexOptions options, std::size_t
     RunValues out;
     REQUIRE(lx.next().kind == TokenKind::ArrayBegin);
     while (out.floats.size() < count) {
-        std::vector<float> f;
-        std::vector<std::int32_t> i;
+        FloatBuffer f;
+        IntBuffer i;
         const Lexer::NumberRun run = lx.numberRun(f, i, true);
         // A run keeps integers only while it has seen no real: ints are known for all-integer runs.
         for (std::size_t k = 0; k < f.size(); ++k) {

@@ -114,10 +114,10 @@ private:
     SourceRange m_nameRange;
     Raw m_cur;
     std::vector<Raw> m_raws;
-    std::vector<float> m_floats;
+    FloatBuffer m_floats;
     std::vector<NumberSpelling> m_spellings;   // in step with m_floats when m_keepSpellings
     bool m_keepSpellings = false;
-    std::vector<std::int32_t> m_ints;
+    IntBuffer m_ints;
     std::vector<StrRef> m_strs;
     std::vector<std::string_view> m_views;
     std::vector<std::int32_t> m_conv;   // integral reals converted for integer slots (reserved: never reallocates during bind)

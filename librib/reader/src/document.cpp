@@ -708,8 +708,8 @@ struct DocumentReader::Impl {
     TokenBuffer tokens;
     std::string spellings;
     std::vector<float> floats;
-    std::vector<float> runFloats;     // numberRun's values (unused)
-    std::vector<std::int32_t> runInts;
+    FloatBuffer runFloats;            // numberRun's values (unused)
+    IntBuffer runInts;
     std::vector<Lexer::NumberSpan> runSpans;   // where numberRun's numbers are (count: its result)
     std::vector<Pos> tail;            // tokens after the open request's last value
     Pos namePos;                      // the open request's name

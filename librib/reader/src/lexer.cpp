@@ -175,17 +175,10 @@ void Lexer::floatArray(const Token& t, float* out) const {
     }
 }
 
-void Lexer::appendFloatArray(const Token& t, std::vector<float>& out) const {
-    // Through a small buffer: resize() would zero the new elements only to overwrite them.
-    constexpr std::uint32_t kBatch = 512;
-    float batch[kBatch];
-    Token part = t;
-    for (std::uint32_t done = 0; done < t.valueSize; done += kBatch) {
-        part.valueBegin = t.valueBegin + 4 * std::uint64_t{done};
-        part.valueSize = std::min(kBatch, t.valueSize - done);
-        floatArray(part, batch);
-        out.insert(out.end(), batch, batch + part.valueSize);
-    }
+void Lexer::appendFloatArray(const Token& t, FloatBuffer& out) const {
+    const std::size_t first = out.size();
+    out.resize(first + t.valueSize);   // not zero-filled: floatArray writes every element
+    floatArray(t, out.data() + first);
 }
 
 std::string_view Lexer::nameText(const Token& t) const {
@@ -761,7 +754,7 @@ struct BlockMasks {
 // a long or glued token) leaves it to the number-at-a-time loop below.
 
 template <bool kSpans, bool kSpellings>
-Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
                                    std::vector<NumberSpan>* spans, std::vector<NumberSpelling>* spellings) {
     static_assert(!(kSpans && kSpellings));
     NumberRun run;
@@ -1015,16 +1008,16 @@ Lexer::NumberRun Lexer::runNumbers(std::vector<float>& floats, std::vector<std::
     return run;
 }
 
-Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive) {
+Lexer::NumberRun Lexer::numberRun(FloatBuffer& floats, IntBuffer& ints, bool intsActive) {
     return runNumbers<false, false>(floats, ints, intsActive, nullptr, nullptr);
 }
 
-Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+Lexer::NumberRun Lexer::numberRun(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
                                   std::vector<NumberSpan>& spans) {
     return runNumbers<true, false>(floats, ints, intsActive, &spans, nullptr);
 }
 
-Lexer::NumberRun Lexer::numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+Lexer::NumberRun Lexer::numberRun(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
                                   std::vector<NumberSpelling>& spellings) {
     return runNumbers<false, true>(floats, ints, intsActive, nullptr, &spellings);
 }

@@ -11,6 +11,9 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <type_traits>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,6 +71,31 @@ struct Token {
     SourceRange range(FileId file) const { return {file, line, column, begin, end}; }
 };
 
+/// std::allocator, except that resize() leaves new elements of trivial types
+/// uninitialised: the number buffers grow in chunks that are written at once, so
+/// zero-filling them first was wasted work (a few percent of a parse).
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = UninitialisedAllocator<U>;
+    };
+    UninitialisedAllocator() = default;
+    template <class U>
+    UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+/// The buffers number runs append to.
+using FloatBuffer = std::vector<float, UninitialisedAllocator<float>>;
+using IntBuffer = std::vector<std::int32_t, UninitialisedAllocator<std::int32_t>>;
+
 struct LexOptions {
     /// Keep backslashes in ASCII strings verbatim (no escape processing; `"` always ends a
     /// string), for Windows paths, as Aqsis (2014+) and Pixie do.
@@ -97,7 +125,7 @@ public:
         bool real = false;         ///< one of them was real (ints stopped there)
         bool binaryReal = false;   ///< one of them was a binary fixed-point or float token
     };
-    NumberRun numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive);
+    NumberRun numberRun(FloatBuffer& floats, IntBuffer& ints, bool intsActive);
 
     /// Where a number taken by numberRun is, for the lossless document (which keeps
     /// spellings, not values).
@@ -113,12 +141,12 @@ public:
     /// vector is only ever grown (so a reused one costs no construction), its size is not the
     /// count. It takes only ASCII numbers (a binary number has no spelling in the text;
     /// next() returns it), and about 4096 at most per call.
-    NumberRun numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+    NumberRun numberRun(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
                         std::vector<NumberSpan>& spans);
 
     /// numberRun that also appends to `spellings` how each number was written (in step with
     /// `floats`, which must be the same size on entry): ParseOptions::keepNumberSpellings.
-    NumberRun numberRun(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+    NumberRun numberRun(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
                         std::vector<NumberSpelling>& spellings);
 
     /// One past the last resident byte of the window (absolute offset).
@@ -137,7 +165,7 @@ public:
     /// Copies a FloatArray token's elements (big-endian in the input) to `out`.
     void floatArray(const Token& t, float* out) const;
     /// Appends a FloatArray token's elements to `out` (no zero-filling of the new elements).
-    void appendFloatArray(const Token& t, std::vector<float>& out) const;
+    void appendFloatArray(const Token& t, FloatBuffer& out) const;
     /// A Name token's spelling (for binary requests, the name given by 0314).
     std::string_view nameText(const Token& t) const;
     /// Human-readable message for an Invalid token.
@@ -157,7 +185,7 @@ public:
 private:
     enum class Scan : std::uint8_t { Done, NeedMore, Skip };
     template <bool kSpans, bool kSpellings>
-    NumberRun runNumbers(std::vector<float>& floats, std::vector<std::int32_t>& ints, bool intsActive,
+    NumberRun runNumbers(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
                          std::vector<NumberSpan>* spans, std::vector<NumberSpelling>* spellings);
     bool refill();
     void syncWindow();
