@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -32,6 +33,17 @@ std::size_t mismatches(std::uint64_t lo, std::uint64_t hi, std::uint64_t step, s
             if (!bad) first = std::to_string(b) + ": " + got + " != " + want;
             ++bad;
         }
+    }
+    return bad;
+}
+
+/// mismatches over the `radius` bit patterns either side of `f`, for `f` and `-f`.
+std::size_t around(float f, std::uint32_t radius, std::string& first) {
+    std::size_t bad = 0;
+    for (std::uint64_t sign : {std::uint64_t{0}, std::uint64_t{0x80000000u}}) {
+        const std::uint64_t b = std::bit_cast<std::uint32_t>(std::fabs(f)) | sign;
+        const std::uint64_t lo = (b & 0x7fffffffu) > radius ? b - radius : sign;
+        bad += mismatches(lo, b + radius + 1, 1, first);
     }
     return bad;
 }
@@ -64,4 +76,61 @@ TEST_CASE("float text: shortest spellings equal std::to_chars", "[write][float]"
     CHECK(shortestFloat(std::numeric_limits<float>::denorm_min()) == "1e-45");
     CHECK(shortestFloat(std::numeric_limits<float>::max()) == "3.4028235e+38");
     CHECK(shortestFloat(-std::numeric_limits<float>::infinity()) == "-1e39");
+}
+
+TEST_CASE("float text: dense sweeps where the printer's paths meet", "[write][float]") {
+    std::string first;
+    // Every float with a second stride (odd, so every mantissa bit and both signs vary),
+    // and every subnormal with a stride.
+    CHECK(mismatches(3, std::uint64_t{1} << 32, 4099, first) == 0);
+    CHECK(mismatches(1, 0x00800000, 61, first) == 0);
+    // Every power of two (mantissa 0: Dragonbox's shorter-interval case) and its neighbours,
+    // from the smallest subnormal to the largest finite exponent.
+    for (std::uint32_t bexp = 0; bexp < 255; ++bexp) {
+        const float pow2 = std::bit_cast<float>(bexp ? bexp << 23 : 1u);
+        CHECK(around(pow2, 300, first) == 0);
+    }
+    // Every power of ten in range and its neighbours (digit counts and exponents change there).
+    for (int k = -45; k <= 38; ++k) {
+        const float pow10 = std::strtof(("1e" + std::to_string(k)).c_str(), nullptr);
+        REQUIRE(pow10 > 0);
+        CHECK(around(pow10, 2000, first) == 0);
+    }
+    // Integers the fixed form prints exactly: all around 2^24 (where floats stop being
+    // consecutive integers), a stride up to 10^14 (the last integer printed in full), and
+    // 10^8 (where the integer needs a second block of eight digits).
+    CHECK(mismatches(0x4b7f0000u, 0x4b810000u, 1, first) == 0);
+    CHECK(mismatches(0x4b000000u, 0x57000000u, 997, first) == 0);
+    CHECK(around(1e8f, 5000, first) == 0);
+    // The fixed/scientific switch for each significand length: d digits times 10^e for
+    // every e where either form can win, with the floats next to each.
+    const char* const digits = "987654321";
+    for (int d = 1; d <= 9; ++d) {
+        std::string pow10(d, '0');
+        pow10[0] = '1';
+        for (const std::string& sig : {std::string(digits, d), std::string(d, '9'), pow10}) {
+            for (int e = -16; e <= 16; ++e) {
+                std::string text = sig;
+                text += 'e';
+                text += std::to_string(e);
+                const float f = std::strtof(text.c_str(), nullptr);
+                CHECK(around(f, 8, first) == 0);
+            }
+        }
+    }
+    CHECK(first == "");
+    // Spellings on each side of the switch, as std::to_chars writes them.
+    CHECK(shortestFloat(10000.0f) == "10000");
+    CHECK(shortestFloat(100000.0f) == "1e+05");
+    CHECK(shortestFloat(1200000.0f) == "1200000");
+    CHECK(shortestFloat(12000000.0f) == "1.2e+07");
+    CHECK(shortestFloat(123456790000000.0f) == "1.2345679e+14");
+    CHECK(shortestFloat(1234568085504.0f) == "1234568085504");   // digits 12345681e5, printed exactly
+    CHECK(shortestFloat(0.00012f) == "0.00012");
+    CHECK(shortestFloat(0.000012f) == "1.2e-05");
+    CHECK(shortestFloat(0.12345679f) == "0.12345679");
+    CHECK(shortestFloat(1.2345679f) == "1.2345679");
+    CHECK(shortestFloat(-12345.679f) == "-12345.679");
+    CHECK(shortestFloat(123456789.0f) == "123456792");
+    CHECK(shortestFloat(std::numeric_limits<float>::min()) == "1.1754944e-38");
 }
