@@ -358,12 +358,14 @@ bool isShortest(std::uint64_t digits, int count, int step, float f) {
     const double units = kPow10[static_cast<std::size_t>(-step - kPow10Min)];
     const double r = std::fabs(static_cast<double>(f)) * units;   // f in units of 10^step
     constexpr double kMargin = 1e-5;
-    if (!(std::fabs(r - static_cast<double>(digits)) < 0.5 - kMargin)) return false;   // (b)
+    // digits < 10^9: converted as signed (one instruction; unsigned 64-bit takes a branch).
+    const auto asDouble = [](std::uint64_t v) { return static_cast<double>(static_cast<std::int64_t>(v)); };
+    if (!(std::fabs(r - asDouble(digits)) < 0.5 - kMargin)) return false;   // (b)
     // (a): L = digits lies in [lo, hi] and is no multiple of 10 (no trailing zeros), so the
     // multiples of 10 next to it on either side must both lie outside.
     const double lo = r - below * 0.5 * units, hi = r + above * 0.5 * units;
-    const std::uint64_t m0 = digits - digits % 10;
-    return static_cast<double>(m0) < lo - kMargin && static_cast<double>(m0 + 10) > hi + kMargin;
+    const double m0 = asDouble(digits - digits % 10);
+    return m0 < lo - kMargin && m0 + 10 > hi + kMargin;
 }
 
 /// One pass over a lexeme at `p` (advanced past the plain-decimal part): 1 when it certainly
@@ -442,15 +444,15 @@ int decimalNeedsDouble(std::uint64_t significand, unsigned fractionDigits, float
         ++step;
     }
     if (digits < 1000000) return 0;
-    int count = 7;   // significant digits: digits < 10^count
-    while (count < 19 && digits >= kPow10u64[count]) ++count;
-    if (isShortest(digits, count, step, f)) return 0;
+    // isShortest takes at most 9 significant digits (it needs only to know whether there are more).
+    if (isShortest(digits, digits < kPow10u64[9] ? 9 : 10, step, f)) return 0;
     // The exact decision, as needsDouble makes it from the text. With at most 15 digits the
     // decimal is its double's shortest spelling (DBL_DIG), so a double is needed exactly
     // when the float's shortest digits differ from the written ones.
-    if (count > 15 || step < -22 || step > 22) return -1;
+    if (digits >= kPow10u64[15] || step < -22 || step > 22) return -1;
     const double p10 = kPow10[static_cast<std::size_t>((step < 0 ? -step : step) - kPow10Min)];
-    const double v = step < 0 ? static_cast<double>(digits) / p10 : static_cast<double>(digits) * p10;
+    const auto exact = static_cast<double>(static_cast<std::int64_t>(digits));   // < 10^15
+    const double v = step < 0 ? exact / p10 : exact * p10;
     // The reader's float must not change, and a float that is the value exactly needs nothing.
     if (static_cast<float>(v) != std::fabs(f) || static_cast<double>(std::fabs(f)) == v) return 0;
     const auto shortest = fmt::detail::dragonbox::to_decimal(std::fabs(f));
