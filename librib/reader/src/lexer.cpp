@@ -509,7 +509,9 @@ alignas(16) constexpr unsigned char kTailMask[32] = {0,    0,    0,    0,    0, 
 /// 16-byte load that ends at its last byte. The digits before the point are shifted one
 /// byte over it, so a single multiply-add pass gives the mantissa. False for anything else
 /// and where finishShortNumber declines; the caller then scans the token normally.
-/// The 15 bytes before p must be readable.
+/// The 15 bytes before p must be readable. Without kValue only the form is checked (value
+/// fields zero), except for integers long enough to overflow.
+template <bool kValue = true>
 [[gnu::always_inline]] inline bool scanDelimitedNumber(const char* p, unsigned length, ShortNumber& out) {
     if (length > 16) return false;
     const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + length - 16));
@@ -524,6 +526,17 @@ alignas(16) constexpr unsigned char kTailMask[32] = {0,    0,    0,    0,    0, 
     const unsigned point = pointBits & body;
     const unsigned digitPositions = body & ~point;
     if ((point & (point - 1)) != 0 || (digitBits & body) != digitPositions || digitPositions == 0) return false;
+    if constexpr (!kValue) {
+        // Only the spelling is wanted (the lossless document): a real needs no value, and an
+        // integer of at most 9 digits cannot overflow; longer ones are converted below.
+        if (point != 0 || bodyLength <= 9) {
+            out.end = p + length;
+            out.real = point != 0;
+            out.f = 0;
+            out.i = 0;
+            return true;
+        }
+    }
     __m128i digits = _mm_and_si128(values, _mm_loadu_si128(reinterpret_cast<const __m128i*>(kTailMask + bodyLength)));
     unsigned fractionDigits = 0;
     if (point != 0) {
@@ -834,7 +847,8 @@ Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool in
                 if (after == 0) break;   // the token runs past the block: the next block takes it
                 const char* p = q + i;
                 ShortNumber sn;
-                if (!scanDelimitedNumber(p, static_cast<unsigned>(std::countr_zero(after)), sn)) {
+                // The document wants spellings, not values (kSpans): no conversion.
+                if (!scanDelimitedNumber<!kSpans>(p, static_cast<unsigned>(std::countr_zero(after)), sn)) {
                     leave = true;
                     break;
                 }
