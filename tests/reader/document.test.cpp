@@ -286,3 +286,32 @@ TEST_CASE("document reader: runs of numbers taken at once keep every token, line
     // The end of input inside a run (unclosed array: an error, still every token).
     sameAsDocument("Polygon \"P\" [" + many + many);
 }
+
+TEST_CASE("document: a binary NaN has no ASCII spelling and is an error at its byte offset", "[document]") {
+    using namespace std::string_literals;
+    // Translate NaN 0 0, then Points "P" with a float array holding a NaN.
+    const std::string scalar = "Translate \244\177\300\000\000 0 0\n"s;
+    const std::string array = "Points \"P\" \310\002\077\200\000\000\377\300\000\001\n"s;
+    for (const auto& [bytes, offset] : {std::pair{scalar, 10u}, std::pair{array, 11u}}) {
+        Doc doc(bytes);
+        CHECK(doc.d.hasErrors);
+        REQUIRE(doc.sink.diagnostics.size() == 1);
+        const Diagnostic& e = doc.sink.diagnostics[0];
+        CHECK(e.code == DiagCode::NanInAscii);
+        CHECK(e.range.isBinary());
+        CHECK(e.range.begin == offset);
+        // The streaming reader (ribfmt) says the same.
+        SourceManager sm;
+        CollectingSink sink;
+        DiagnosticEngine de(sink, sm);
+        DocumentReader reader(sm, sm.addMemory("s.rib", bytes), de);
+        while (reader.next()) {
+        }
+        CHECK(reader.hasErrors());
+        REQUIRE(sink.diagnostics.size() == 1);
+        CHECK(sink.diagnostics[0].code == DiagCode::NanInAscii);
+        CHECK(sink.diagnostics[0].range.begin == offset);
+    }
+    // Infinity has a spelling that reads back as infinity: no error.
+    CHECK_FALSE(Doc("Translate \244\177\200\000\000 0 0\n"s).d.hasErrors);
+}

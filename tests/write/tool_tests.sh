@@ -206,6 +206,13 @@ conv_errors)
     expect_rc 2 "$RIBCONV" -o no/such/dir/out.rib "$CORPUS/messy.rib" 2> /dev/null
     expect_rc 0 "$RIBCONV" --help > help.txt
     grep -q 'Exit status' help.txt || fail "--help lacks the exit codes"
+    # A binary NaN has no ASCII spelling: refused with its byte offset, the output kept.
+    printf 'Translate \244\177\300\000\000 0 0\n' > nan.rib
+    expect_rc 1 "$RIBCONV" --ascii -o out.rib nan.rib 2> err.txt
+    [ "$(cat out.rib)" = "keep me" ] || fail "-o replaced by an ASCII file holding a NaN"
+    grep -q 'nan.rib:@10: error: .*\[nan-in-ascii\]' err.txt || fail "NaN diagnostic: $(cat err.txt)"
+    expect_rc 0 "$RIBCONV" --binary -o nan.ribb nan.rib   # binary holds it
+    od -An -tx1 nan.ribb | tr -d ' \n' | grep -q 'a47fc00000' || fail "binary output lost the NaN"
     ;;
 *)
     fail "unknown case"

@@ -148,6 +148,7 @@ int main(int argc, char** argv) {
         else
             e = std::make_unique<rib::AsciiEncoder>(sink, rib::AsciiStyle{indent});
         e->setSourceText(&text);
+        e->setDiagnostics(&diags);
         return e;
     };
 

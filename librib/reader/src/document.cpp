@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <new>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -169,6 +171,17 @@ public:
     using Report = void (*)(void* ctx, DiagCode, const SourceRange&, std::string);
 
     Grouper(FileId file, Report sink, void* ctx) : m_file(file), m_report(sink), m_ctx(ctx) {}
+
+    /// A binary real, or an element of a binary float array (`floats`), that is NaN has no
+    /// ASCII spelling: RIB has no NaN literal, so the document cannot be written as text.
+    void checkBinaryNaN(const Token& t, std::span<const float> floats = {}) {
+        const bool nan = t.kind == TokenKind::FloatArray
+                             ? std::any_of(floats.begin(), floats.end(), [](float f) { return std::isnan(f); })
+                             : t.kind == TokenKind::Real && std::isnan(t.f);
+        if (nan)
+            report(DiagCode::NanInAscii, t.range(m_file),
+                   "a binary NaN has no ASCII spelling (RIB has no NaN literal), so the file cannot be written as text");
+    }
 
     /// Classifies one token occupying the caller's indices [first, last] (a binary float
     /// array may occupy several).
@@ -393,6 +406,7 @@ Document parseDocument(SourceManager& sources, FileId file, DiagnosticEngine& di
         } else if (t.kind == TokenKind::FloatArray) {
             std::vector<float> v(t.valueSize);
             lexer.floatArray(t, v.data());
+            grouper.checkBinaryNaN(t, v);
             std::string s = "[";
             for (std::size_t k = 0; k < v.size(); ++k) {
                 if (k) s += ' ';
@@ -401,6 +415,7 @@ Document parseDocument(SourceManager& sources, FileId file, DiagnosticEngine& di
             s += ']';
             st.text = doc.ownedText.emplace_back(std::move(s));
         } else {
+            grouper.checkBinaryNaN(t);
             st.text = doc.ownedText.emplace_back(binarySpelling(t, lexer));
         }
         const auto index = static_cast<std::uint32_t>(doc.tokens.size());
@@ -539,10 +554,12 @@ struct DocumentReader::Impl {
         } else if (t.kind == TokenKind::FloatArray) {
             floats.resize(t.valueSize);
             lexer.floatArray(t, floats.data());
+            grouper.checkBinaryNaN(t, floats);
             pushOwned(SyntaxKind::ArrayBegin, t, "[", t.newlinesBefore);
             for (float f : floats) pushOwned(SyntaxKind::Real, t, realText(f), 0);   // `4.0`, `-0.0`
             pushOwned(SyntaxKind::ArrayEnd, t, "]", 0);
         } else {
+            grouper.checkBinaryNaN(t);
             pushOwned(kind, t, binarySpelling(t, lexer), t.newlinesBefore);
         }
         if (t.binary) binary = true;

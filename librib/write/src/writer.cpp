@@ -176,19 +176,21 @@ namespace {
 
 /// `forceReal`: the reader keeps this value as lexed (an undeclared parameter), so at least
 /// one element must be spelled as a real for the value to stay a float.
-void appendAsciiFloats(ByteBuffer& out, SourceText* text, const Value& v, bool brackets, bool forceReal) {
+/// Returns whether a float was NaN (written `nan`, which no reader takes: the caller reports it).
+bool appendAsciiFloats(ByteBuffer& out, SourceText* text, const Value& v, bool brackets, bool forceReal) {
     DoubleChoice choice(text, v);
     const std::size_t n = v.floats.size();
     // Numbers are printed straight into the output (room for the longest spelling of each,
     // a space, brackets and a ".0"), and only what was written is kept.
     char* p = out.extend(n * 33 + 4);
     if (brackets) *p++ = '[';
-    bool anyReal = false;
+    bool anyReal = false, nan = false;
     char* firstEnd = nullptr;
     for (std::size_t k = 0; k < n; ++k) {
         if (k) *p++ = ' ';
         char* b = p;
         double d = 0;
+        nan |= std::isnan(v.floats[k]);
         p = choice.needsDouble(k, d) ? detail::putDoubleChars(p, d) : detail::putFloatChars(p, v.floats[k]);
         if (k == 0) firstEnd = p;
         if (forceReal && !anyReal)
@@ -202,12 +204,14 @@ void appendAsciiFloats(ByteBuffer& out, SourceText* text, const Value& v, bool b
     }
     if (brackets) *p++ = ']';
     out.commit(p);
+    return nan;
 }
 
-void appendAsciiValue(ByteBuffer& out, SourceText* text, const Value& v, bool bare, bool forceReal = false) {
+/// Returns whether a float was NaN (see appendAsciiFloats).
+bool appendAsciiValue(ByteBuffer& out, SourceText* text, const Value& v, bool bare, bool forceReal = false) {
     switch (v.type) {
     case ValueType::Int: appendInt(out, v.ints.empty() ? 0 : v.ints[0]); break;
-    case ValueType::Float: appendAsciiFloats(out, text, v, false, forceReal); break;
+    case ValueType::Float: return appendAsciiFloats(out, text, v, false, forceReal);
     case ValueType::String: appendQuoted(out, v.strings.empty() ? std::string_view() : v.strings[0]); break;
     case ValueType::IntArray: {
         char* p = out.extend(v.ints.size() * 12 + 2);
@@ -220,7 +224,7 @@ void appendAsciiValue(ByteBuffer& out, SourceText* text, const Value& v, bool ba
         out.commit(p);
         break;
     }
-    case ValueType::FloatArray: appendAsciiFloats(out, text, v, !bare, forceReal); break;
+    case ValueType::FloatArray: return appendAsciiFloats(out, text, v, !bare, forceReal);
     case ValueType::StringArray:
         out.push_back('[');
         for (std::size_t k = 0; k < v.strings.size(); ++k) {
@@ -231,9 +235,16 @@ void appendAsciiValue(ByteBuffer& out, SourceText* text, const Value& v, bool ba
         break;
     case ValueType::EmptyArray: out.append("[]"); break;
     }
+    return false;
 }
 
 }  // namespace
+
+void AsciiEncoder::reportNaN(const Call& c, const Value& v) {
+    if (!m_diags) return;
+    m_diags->report(DiagCode::NanInAscii, v.range,
+                    std::string(c.info().name) + " has a NaN value, which ASCII RIB cannot hold (it has no NaN literal)");
+}
 
 void AsciiEncoder::request(const Call& c) {
     const RequestInfo& info = c.info();
@@ -244,14 +255,15 @@ void AsciiEncoder::request(const Call& c) {
     m_buf.append(info.name);
     for (std::size_t i = 0; i < c.args.size(); ++i) {
         m_buf.push_back(' ');
-        appendAsciiValue(m_buf, m_text, c.args[i], bareFloats(c, i, c.args[i]));
+        if (appendAsciiValue(m_buf, m_text, c.args[i], bareFloats(c, i, c.args[i]))) reportNaN(c, c.args[i]);
     }
     for (const Param& p : c.params) {
         m_buf.push_back(' ');
         appendQuoted(m_buf, p.token);
         m_buf.push_back(' ');
-        appendAsciiValue(m_buf, m_text, p.value, false,
-                         p.source == DeclSource::Unknown || p.source == DeclSource::Malformed);
+        if (appendAsciiValue(m_buf, m_text, p.value, false,
+                             p.source == DeclSource::Unknown || p.source == DeclSource::Malformed))
+            reportNaN(c, p.value);
     }
     m_buf.push_back('\n');
     if (info.role == BlockRole::Begin || info.role == BlockRole::Else) ++m_depth;

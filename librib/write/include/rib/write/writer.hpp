@@ -29,6 +29,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "rib/diagnostics.hpp"
 #include "rib/handler.hpp"
 #include "rib/source.hpp"
 #include "rib/write/byte_sink.hpp"
@@ -140,6 +141,8 @@ public:
     ByteSink& sink() const { return *m_sink; }
     /// Source bytes for the lossless number choice; may be null.
     void setSourceText(SourceText* text) { m_text = text; }
+    /// Where to report values the output cannot hold (ASCII has no NaN); may be null.
+    void setDiagnostics(DiagnosticEngine* diags) { m_diags = diags; }
 
 protected:
     void rebind(ByteSink& sink) {
@@ -154,6 +157,7 @@ protected:
     ByteBuffer m_buf;
     ByteSink* m_sink;
     SourceText* m_text = nullptr;
+    DiagnosticEngine* m_diags = nullptr;
     bool m_failed = false;
 };
 
@@ -173,6 +177,7 @@ public:
 
 private:
     void indent();
+    void reportNaN(const Call& c, const Value& v);
     AsciiStyle m_style;
     std::uint32_t m_depth = 0;
 };
