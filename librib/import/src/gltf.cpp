@@ -181,7 +181,8 @@ public:
         return *this;
     }
     ViewCall& param(std::size_t i, std::span<const float> v) {
-        m_params[i].value.floats = v;
+        // (The bound check also spares g++ 12 -O3 a false null-dereference warning.)
+        if (i < m_params.size()) m_params[i].value.floats = v;
         return *this;
     }
     void emit(RequestHandler& out) const { out.request(m_call); }
