@@ -777,11 +777,23 @@ Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool in
     // return: no per-number capacity check beyond one compare. Spellings go in step with
     // the floats (same index), so the float pointer's check covers them.
     constexpr std::size_t kChunk = 512;
-    std::size_t nf = floats.size(), ni = ints.size();
+    // No capacity until the first number: a run that stops at once (the usual case between
+    // the binary tokens of an array) costs no allocation.
+    float* fout = floats.data() + floats.size();
+    float* flimit = fout;
+    std::int32_t* iout = intsActive ? ints.data() + ints.size() : nullptr;
     [[maybe_unused]] NumberSpelling* pout = nullptr;
+    // Room for kChunk more numbers; the output pointers move with the vectors.
     auto grow = [&]() {
+        const auto nf = static_cast<std::size_t>(fout - floats.data());
         floats.resize(nf + kChunk);
-        if (intsActive) ints.resize(ni + kChunk);
+        fout = floats.data() + nf;
+        flimit = floats.data() + floats.size();
+        if (intsActive) {
+            const auto ni = static_cast<std::size_t>(iout - ints.data());
+            ints.resize(ni + kChunk);
+            iout = ints.data() + ni;
+        }
         if constexpr (kSpellings) {
             spellings->resize(nf + kChunk);
             pout = spellings->data() + nf;
@@ -790,11 +802,6 @@ Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool in
     [[maybe_unused]] auto spell = [&](NumberSpelling s) {
         if constexpr (kSpellings) *pout++ = s;
     };
-    // No capacity until the first number: a run that stops at once (the usual case between
-    // the binary tokens of an array) costs no allocation or memset.
-    float* fout = floats.data() + nf;
-    float* flimit = fout;
-    std::int32_t* iout = intsActive ? ints.data() + ni : nullptr;
     bool takeInts = intsActive;
     // Spans are written the same way (only in the document's instantiation).
     NumberSpan* sout = nullptr;
@@ -819,14 +826,7 @@ Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool in
         }
 #if defined(__SSE2__)
         if (end - q >= 64 + 48 && q - m_data >= 16 && static_cast<unsigned char>(*q) < 0200) {
-            if (flimit - fout < 32) {   // a block holds at most 32 numbers
-                nf = static_cast<std::size_t>(fout - floats.data());
-                if (intsActive) ni = static_cast<std::size_t>(iout - ints.data());
-                grow();
-                fout = floats.data() + nf;
-                flimit = floats.data() + floats.size();
-                if (intsActive) iout = ints.data() + ni;
-            }
+            if (flimit - fout < 32) grow();   // a block holds at most 32 numbers
             if constexpr (kSpans) {
                 if (slimit - sout < 32) growSpans();
             }
@@ -908,14 +908,7 @@ Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool in
         if (stop || end - w < 40) break;
         const unsigned char lead = static_cast<unsigned char>(*w);
         if (!(cls(*w) & kNumStart) && !isBinaryNumber(lead)) break;
-        if (fout == flimit) {
-            nf = static_cast<std::size_t>(fout - floats.data());
-            if (intsActive) ni = static_cast<std::size_t>(iout - ints.data());
-            grow();
-            fout = floats.data() + nf;
-            flimit = floats.data() + floats.size();
-            if (intsActive) iout = ints.data() + ni;
-        }
+        if (fout == flimit) grow();
         if (lead >= 0200) {
             if constexpr (kSpans) break;   // a binary number has no spelling in the text: next() takes it
             // Binary integers (0200-0203), fixed point (0204-0217) and floats (0244), decoded
