@@ -17,7 +17,9 @@
 // in ASCII), as long as that double still narrows to the same float. Comparing shortest
 // forms makes the choice stable: ASCII -> binary -> ASCII gives back the written values and
 // binary -> ASCII -> binary the same bytes. Without a SourceText every float is written as
-// the shortest float spelling.
+// the shortest float spelling. When the reader kept number spellings
+// (ParseOptions::keepNumberSpellings) the choice comes from them, which makes the same
+// choices without reading the numbers' text again.
 #pragma once
 
 #include <algorithm>
