@@ -258,27 +258,15 @@ void Formatter::buildUnits() {
             std::uint32_t close = t + 1;
             std::uint64_t width = 2, count = 0;
             bool comment = false;
-            if (m_spelled.empty()) {
-                for (; close < end; ++close) {
-                    const ItemToken& e = m_tokens[close];
-                    if (e.kind == SyntaxKind::ArrayEnd) break;
-                    if (isComment(e.kind)) {
-                        comment = true;
-                    } else {
-                        width += e.size + 1;
-                        ++count;
-                    }
-                }
-            } else {
-                for (; close < end; ++close) {
-                    const ItemToken& e = m_tokens[close];
-                    if (e.kind == SyntaxKind::ArrayEnd) break;
-                    if (isComment(e.kind)) {
-                        comment = true;
-                    } else {
-                        width += m_spelled[close].size() + 1;
-                        ++count;
-                    }
+            const bool sizes = m_spelled.empty();   // token sizes are the spellings' sizes
+            for (; close < end; ++close) {
+                const ItemToken& e = m_tokens[close];
+                if (e.kind == SyntaxKind::ArrayEnd) break;
+                if (isComment(e.kind)) {
+                    comment = true;
+                } else {
+                    width += (sizes ? e.size : m_spelled[close].size()) + 1;
+                    ++count;
                 }
             }
             if (close >= end) {   // unclosed (only in a document with errors): keep as is
