@@ -326,11 +326,21 @@ void writeGithub(std::ostream& os, const std::vector<DiagnosticRecord>& records)
         if (r.location && r.location->binary()) message += " (byte offset " + std::to_string(r.location->offset) + ")";
         for (const RecordNote& n : r.notes) {
             message += "\n";
-            if (n.location)
-                message += n.location->file + ":" +
-                           (n.location->binary() ? "@" + std::to_string(n.location->offset)
-                                                 : std::to_string(n.location->line) + ":" + std::to_string(n.location->column)) +
-                           ": ";
+            if (n.location) {
+                // Appended piece by piece (`"@" + to_string(...)` draws a false g++ 12 -O3
+                // warning, PR 105329).
+                message += n.location->file;
+                message += ':';
+                if (n.location->binary()) {
+                    message += '@';
+                    message += std::to_string(n.location->offset);
+                } else {
+                    message += std::to_string(n.location->line);
+                    message += ':';
+                    message += std::to_string(n.location->column);
+                }
+                message += ": ";
+            }
             message += "note: " + n.message;
         }
         os << githubEscapeData(message) << " [" << info.id << "]\n";
