@@ -45,7 +45,9 @@ function(librib_add_tool name)
 endfunction()
 
 # librib_add_test_suite(<name> DIR <dir> DEPS ...): one Catch2 executable per module,
-# built from every <dir>/*.test.cpp, with each TEST_CASE registered in CTest.
+# built from every <dir>/*.test.cpp, with each TEST_CASE registered in CTest. A name that
+# CTest cannot pass back to Catch2 intact (CMake splits lists at ';') would match no test
+# and pass silently: -w NoTests makes such a run fail instead.
 function(librib_add_test_suite name)
   cmake_parse_arguments(ARG "" "DIR" "DEPS;EXTRA_SOURCES" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${ARG_DIR}/*.test.cpp)
@@ -56,6 +58,7 @@ function(librib_add_test_suite name)
   target_link_libraries(${name} PRIVATE librib_warnings Catch2::Catch2WithMain librib_test_support ${ARG_DEPS})
   catch_discover_tests(${name}
     TEST_PREFIX "${name}: "
+    EXTRA_ARGS -w NoTests
     PROPERTIES ENVIRONMENT "LIBRIB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -101,7 +101,7 @@ TEST_CASE("Attribute and transform stacks push and pop what RISpec says", "[mode
     CHECK(s.attributeDepth() == 1);
 }
 
-TEST_CASE("FrameEnd restores options; ColorSamples and Basis are tracked", "[model]") {
+TEST_CASE("FrameEnd restores options, ColorSamples and Basis are tracked", "[model]") {
     GraphicsState s;
     CallBuilder(RequestId::FrameBegin).integer(1).emit(s);
     const float rgb[6] = {1, 0, 0, 0, 1, 0};

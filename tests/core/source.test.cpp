@@ -85,7 +85,7 @@ TEST_CASE("memory inputs: contents, name, lineText", "[source]") {
     CHECK_FALSE(s->fill(0));
 }
 
-TEST_CASE("regular files are memory-mapped; fill releases nothing visible", "[source]") {
+TEST_CASE("regular files are memory-mapped, fill releases nothing visible", "[source]") {
     const std::string text = bigText(40u << 20);   // 40 MiB: crosses the 16 MiB release step
     TempFile f(text);
     SourceManager sm;

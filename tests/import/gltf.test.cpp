@@ -163,7 +163,7 @@ TEST_CASE("glTF prman target writes PxrSurface and Pxr lights", "[import][gltf]"
     CHECK(r.starting(R"(Light s:"PxrDistantLight")").size() == 1);
 }
 
-TEST_CASE("glTF every scene as a frame, or the chosen one; alphaMode MASK warned", "[import][gltf]") {
+TEST_CASE("glTF every scene as a frame, or the chosen one, alphaMode MASK warned", "[import][gltf]") {
     auto all = runGltf(importCorpus("two_scenes.gltf"));
     REQUIRE(all.errors() == 0);
     CHECK(all.starting("FrameBegin ") == std::vector<std::string>{"FrameBegin i:1", "FrameBegin i:2"});

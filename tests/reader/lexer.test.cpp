@@ -42,7 +42,7 @@ using V = std::vector<std::string>;
 
 }  // namespace
 
-TEST_CASE("whitespace: space, tab, LF, CR, CRLF; lines and columns", "[lexer]") {
+TEST_CASE("whitespace: space, tab, LF, CR, CRLF, lines and columns", "[lexer]") {
     CHECK(lex("Sides\t1\r\nSides 2\rSides\n\n 3") ==
           V{"N Sides @1:1", "I 1 @1:7", "N Sides @2:1", "I 2 @2:7", "N Sides @3:1", "I 3 @5:2"});
     // Form feed and vertical tab are whitespace too (consistently, never part of a name).

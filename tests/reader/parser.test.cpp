@@ -91,7 +91,7 @@ TEST_CASE("ColorSamples changes the Color argument count", "[parser]") {
     CHECK(p.lines == V{"ColorSamples f[1 0 0 0 1 0] f[1 0 0 1 0 0]", "Color f[0.5 0.25]"});
 }
 
-TEST_CASE("ColorSamples sets the Opacity count too, bare or bracketed; the last one wins", "[parser]") {
+TEST_CASE("ColorSamples sets the Opacity count too, bare or bracketed, the last one wins", "[parser]") {
     auto p = parseText(
         "ColorSamples [0.3 0.3 0.3] [1 1 1]\nOpacity 0.5\nColor [0.25]\nOpacity [1 2]\n"
         "ColorSamples [1 0 0 0 1 0] [1 0 0 1 0 0]\nOpacity 0.5 0.75 Surface \"plastic\"\n");

@@ -69,7 +69,7 @@ TEST_CASE("Pxr Bxdfs stand in with their base colour", "[render][builder]") {
           "Bxdf \"PxrConstant\" is not modelled; rendered as constant with its base colour");
 }
 
-TEST_CASE("RunProgram runs only when explicitly allowed; DynamicLoad never", "[render][builder]") {
+TEST_CASE("RunProgram runs only when explicitly allowed, DynamicLoad never", "[render][builder]") {
     const std::string rib = "WorldBegin\nProcedural \"RunProgram\" [\"gen\" \"1 2\"] [-1 1 -1 1 -1 1]\n"
                             "Procedural \"DynamicLoad\" [\"a.so\" \"\"] [-1 1 -1 1 -1 1]\nWorldEnd\n";
     for (bool allow : {false, true}) {
@@ -147,7 +147,7 @@ TEST_CASE("frames make one scene each, and --frame keeps one", "[render][builder
     CHECK(one[0].frame == 2);
 }
 
-TEST_CASE("Sides 1 hides back faces; orientation decides which side is the back", "[render][builder]") {
+TEST_CASE("Sides 1 hides back faces, orientation decides which side is the back", "[render][builder]") {
     // Clockwise on screen (as seen from the camera) faces the camera in the default
     // left-handed camera space.
     const std::string cw = "Polygon \"P\" [-1 -1 0 -1 1 0 1 1 0 1 -1 0]";
@@ -165,7 +165,7 @@ TEST_CASE("Sides 1 hides back faces; orientation decides which side is the back"
           tolerance(std::numbers::pi + 2));
 }
 
-TEST_CASE("opacity composites front to back; Matte holds out", "[render][builder]") {
+TEST_CASE("opacity composites front to back, Matte holds out", "[render][builder]") {
     RenderFixture f;
     const auto img = f.renderOne(areaScene(
         "AttributeBegin\nColor 1 0 0\nOpacity 0.5 0.5 0.5\nDisk -1 3 360\nAttributeEnd\nDisk 0 3 360\n"
@@ -226,7 +226,7 @@ TEST_CASE("points and curves cover their widths", "[render][builder]") {
                     1.5) <= tolerance(7));
 }
 
-TEST_CASE("a subdivision cube is inside its hull; interpolateboundary keeps a square's corners", "[render][builder]") {
+TEST_CASE("a subdivision cube is inside its hull, interpolateboundary keeps a square's corners", "[render][builder]") {
     const std::string cube = "SubdivisionMesh \"catmull-clark\" [4 4 4 4 4 4] [0 1 3 2 2 3 5 4 4 5 7 6 6 7 1 0 1 7 5 3 6 0 2 4] "
                              "\"P\" [-1 -1 1 1 -1 1 -1 1 1 1 1 1 -1 1 -1 1 1 -1 -1 -1 -1 1 -1 -1]";
     const double a = areaOf(cube);

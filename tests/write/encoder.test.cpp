@@ -174,7 +174,7 @@ TEST_CASE("ascii encoder writes one canonical request per line", "[write][ascii]
     CHECK(asciiOf(appendixD, flat).find("\nLightSource") != std::string::npos);
 }
 
-TEST_CASE("binary integers keep the top bit clear; negatives use four bytes", "[write][binary]") {
+TEST_CASE("binary integers keep the top bit clear, negatives use four bytes", "[write][binary]") {
     auto ints = [](std::int32_t v) {
         return binaryOf([&](Encoder& e) {
             CallBuilder b(RequestId::Sides);
