@@ -61,9 +61,15 @@ public:
     std::string first;
 };
 
-/// `hash` false: the handler ignores every call (shows what the checksum itself costs).
-int worker(const std::string& file, bool hash) {
+/// How a worker parses: hashing every call; with a handler that ignores every call (what
+/// the checksum itself costs); or hashing, with regular files streamed from their mapping
+/// instead of read (rib::FileStreaming::Map, the alternative the default was chosen over).
+enum class WorkerMode { Hash, Ignore, Mapped };
+constexpr const char* kWorkerFlags[] = {"--worker", "--worker-ignore", "--worker-mapped"};
+
+int worker(const std::string& file, WorkerMode mode) {
     rib::SourceManager sources;
+    if (mode == WorkerMode::Mapped) sources.setFileStreaming(rib::FileStreaming::Map);
     CountingSink sink;
     rib::DiagnosticEngine diags(sink, sources);
     std::optional<rib::FileId> id;
@@ -79,7 +85,7 @@ int worker(const std::string& file, bool hash) {
     }
     bench::ChecksumHandler handler;
     rib::RequestHandler ignore;
-    rib::parse(sources, *id, hash ? static_cast<rib::RequestHandler&>(handler) : ignore, diags);
+    rib::parse(sources, *id, mode == WorkerMode::Ignore ? ignore : static_cast<rib::RequestHandler&>(handler), diags);
     std::printf("digest=%016" PRIx64 " calls=%" PRIu64 " params=%" PRIu64 " values=%" PRIu64
                 " largest=%" PRIu64 " errors=%zu\n",
                 handler.digest(), handler.calls(), handler.params(), handler.values(),
@@ -136,9 +142,9 @@ public:
     };
     std::vector<Target> targets;
 
-    ParseResult parse(const std::string& file, const std::string& pipeFrom = {}, bool hash = true) {
+    ParseResult parse(const std::string& file, const std::string& pipeFrom = {}, WorkerMode mode = WorkerMode::Hash) {
         bench::Command c;
-        c.argv = {self, hash ? "--worker" : "--worker-ignore", pipeFrom.empty() ? file : "-"};
+        c.argv = {self, kWorkerFlags[static_cast<int>(mode)], pipeFrom.empty() ? file : "-"};
         c.pipeFromFile = pipeFrom;
         c.captureStdout = true;
         ParseResult r;
@@ -231,8 +237,8 @@ int main(int argc, char** argv) {
     ribconv = RIB_BENCH_RIBCONV;
 #endif
     // Internal mode used by the measurements: parse one file ('-' = stdin), print the checksum.
-    if (argc == 3 && std::string_view(argv[1]) == "--worker") return worker(argv[2], true);
-    if (argc == 3 && std::string_view(argv[1]) == "--worker-ignore") return worker(argv[2], false);
+    for (int m = 0; m < 3; ++m)
+        if (argc == 3 && std::string_view(argv[1]) == kWorkerFlags[m]) return worker(argv[2], static_cast<WorkerMode>(m));
     for (int i = 1; i < argc; ++i) {
         const std::string_view a = argv[i];
         const bool hasValue = i + 1 < argc;
@@ -332,15 +338,24 @@ int main(int argc, char** argv) {
 
     const ParseResult pa = b.parse(ascii);
     Bench::row("parse ASCII", pa.m, asciiBytes, ratio(T(wc) / T(pa.m), "wc -w"));
-    const ParseResult pn = b.parse(ascii, {}, false);
+    const ParseResult pn = b.parse(ascii, {}, WorkerMode::Ignore);
     {
         char note[64];
         std::snprintf(note, sizeof note, "(the checksum adds %.0f%%)", 100 * (T(pa.m) / T(pn.m) - 1));
         Bench::row("parse ASCII, handler ignores calls", pn.m, asciiBytes, note);
     }
+    // The default reads regular files through a window; streaming the mapping is the
+    // alternative, measured here so the choice is re-checked on every machine.
+    auto mappedNote = [](const ParseResult& read, const ParseResult& mapped) {
+        char note[64];
+        std::snprintf(note, sizeof note, "(the read window is %.2fx as fast)", T(mapped.m) / T(read.m));
+        return std::string(note);
+    };
+    const ParseResult pam = b.parse(ascii, {}, WorkerMode::Mapped);
+    Bench::row("parse ASCII, streaming the mapping", pam.m, asciiBytes, mappedNote(pa, pam));
     b.target("ASCII parse vs wc -w", ">= 2x (aim 3x)", T(wc) / T(pa.m), 2.0, true, "x");
 
-    ParseResult pb, pg;
+    ParseResult pb, pbm, pg;
     if (!binary.empty()) {
         pb = b.parse(binary);
         Bench::row("parse binary", pb.m, fileSize(binary),
@@ -349,6 +364,8 @@ int main(int argc, char** argv) {
         std::snprintf(scene, sizeof scene, "scene rate %.1f MB/s of ASCII", mb(asciiBytes) / T(pb.m));
         std::printf("  %-34s %s\n", "", scene);
         b.target("binary parse vs ASCII parse (same scene)", ">= 3x", T(pa.m) / T(pb.m), 3.0, true, "x");
+        pbm = b.parse(binary, {}, WorkerMode::Mapped);
+        Bench::row("parse binary, streaming the mapping", pbm.m, fileSize(binary), mappedNote(pb, pbm));
     }
     if (!gzip.empty()) {
         pg = b.parse(gzip);
@@ -358,7 +375,9 @@ int main(int argc, char** argv) {
 
     std::printf("\nChecksums of the call stream (request ids, every value bit-exact)\n");
     std::printf("  ASCII: %s, %" PRIu64 " calls, %" PRIu64 " values\n", pa.digest.c_str(), pa.calls, pa.values);
+    b.checkSame("ASCII, streaming the mapping == ASCII", pam, pa);
     if (!binary.empty()) b.checkSame("binary twin == ASCII", pb, pa);
+    if (!binary.empty()) b.checkSame("binary, streaming the mapping == ASCII", pbm, pa);
     if (!gzip.empty()) b.checkSame("gzip twin == ASCII", pg, pa);
 
     // Larger files: throughput again, and memory must not grow with the size.
@@ -368,8 +387,9 @@ int main(int argc, char** argv) {
         std::uint64_t size;
     };
     std::vector<MemRow> memRows;
-    memRows.push_back({"ASCII, memory-mapped", ascii, pa, asciiBytes});
-    if (!binary.empty()) memRows.push_back({"binary, memory-mapped", binary, pb, fileSize(binary)});
+    memRows.push_back({"ASCII file (read window)", ascii, pa, asciiBytes});
+    memRows.push_back({"ASCII file, streaming the mapping", ascii, pam, asciiBytes});
+    if (!binary.empty()) memRows.push_back({"binary file (read window)", binary, pb, fileSize(binary)});
     if (!gzip.empty()) memRows.push_back({"gzip, streamed", gzip, pg, asciiBytes});
     if (pipe) {
         const ParseResult pp = b.parse("<pipe>", ascii);
@@ -391,7 +411,7 @@ int main(int argc, char** argv) {
         Bench::row("wc -w " + fs::path(f).filename().string(), w, fileSize(f));
         const ParseResult r = b.parse(f);
         Bench::row("parse " + fs::path(f).filename().string(), r.m, fileSize(f), ratio(T(w) / T(r.m), "wc -w"));
-        memRows.push_back({"ASCII, memory-mapped", f, r, fileSize(f)});
+        memRows.push_back({"ASCII file (read window)", f, r, fileSize(f)});
         if (pipe) {
             const ParseResult pp = b.parse("<pipe>", f);
             b.checkSame("pipe == file", pp, r);

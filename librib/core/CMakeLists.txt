@@ -4,6 +4,7 @@
 librib_add_library(rib_core EXPORT_NAME core
   SOURCES
     src/source.cpp
+    src/buffer_memory.cpp
     src/diagnostics.cpp
     src/request_table.cpp
     src/value.cpp

@@ -85,15 +85,45 @@ TEST_CASE("memory inputs: contents, name, lineText", "[source]") {
     CHECK_FALSE(s->fill(0));
 }
 
-TEST_CASE("regular files are memory-mapped, fill releases nothing visible", "[source]") {
-    const std::string text = bigText(40u << 20);   // 40 MiB: crosses the 16 MiB release step
+TEST_CASE("regular files are mapped for contents and snippets, and streamed through a read window", "[source]") {
+    const std::string text = bigText(40u << 20);
     TempFile f(text);
     SourceManager sm;
+    CHECK(sm.fileStreaming() == FileStreaming::Read);
     OpenError err;
     auto id = sm.open(f.path, &err);
     REQUIRE(id);
     CHECK(sm.name(*id) == f.path.string());
     CHECK(sm.path(*id) == f.path);
+    CHECK(sm.compression(*id) == Compression::None);
+    auto s = sm.stream(*id);
+    // The window holds a read's worth, not the file.
+    CHECK(s->base() == 0);
+    CHECK(s->data().size() < text.size());
+    CHECK(text.starts_with(s->data()));
+    // Bytes inside the window come from it (no page of the mapping is touched for them);
+    // the rest of the file still comes from the mapping.
+    const SourceRange inWindow{*id, 1, 1, 7, 9};
+    REQUIRE(sm.residentBytes(inWindow));
+    CHECK(*sm.residentBytes(inWindow) == text.substr(7, 2));
+    CHECK(sm.residentBytes(inWindow)->data() == s->data().data() + 7);
+    const std::uint64_t far = text.size() - 100;
+    CHECK(*sm.residentBytes(SourceRange{*id, 0, 0, far, far + 10}) == text.substr(far, 10));
+    const std::size_t farLine = text.rfind('\n', far) + 1;
+    CHECK(*sm.lineText(SourceRange{*id, 9, 1, far, far + 1}) ==
+          text.substr(farLine, text.find('\n', far) - farLine));
+    CHECK(drain(*s) == text);
+    CHECK(sm.contents(*id)->size() == text.size());
+    CHECK(*sm.contents(*id) == text);
+}
+
+TEST_CASE("FileStreaming::Map streams the mapping itself, and fill releases nothing visible", "[source]") {
+    const std::string text = bigText(40u << 20);   // 40 MiB: crosses the 16 MiB release step
+    TempFile f(text);
+    SourceManager sm;
+    sm.setFileStreaming(FileStreaming::Map);
+    auto id = sm.open(f.path);
+    REQUIRE(id);
     auto s = sm.stream(*id);
     CHECK(s->data().size() == text.size());
     // Releasing pages behind keepFrom keeps the mapping valid: bytes refault from the file.
@@ -101,6 +131,40 @@ TEST_CASE("regular files are memory-mapped, fill releases nothing visible", "[so
     CHECK(s->data().substr(0, 20) == text.substr(0, 20));
     CHECK(s->data().substr(text.size() - 20) == text.substr(text.size() - 20));
     CHECK(sm.contents(*id)->size() == text.size());
+}
+
+TEST_CASE("a streamed file is the one that was mapped, up to the size it had", "[source]") {
+    const std::string text = bigText(1u << 20);
+    SECTION("bytes appended after open are not read") {
+        TempFile f(text);
+        SourceManager sm;
+        auto id = sm.open(f.path);
+        REQUIRE(id);
+        std::ofstream(f.path, std::ios::binary | std::ios::app) << "Sphere 2 -2 2 360\n";
+        auto s = sm.stream(*id);
+        CHECK(drain(*s) == text);
+        CHECK(s->error().empty());
+    }
+    SECTION("a file renamed over the path: the mapping is streamed") {
+        TempFile f(text);
+        TempFile other("WorldBegin\nWorldEnd\n", "other.rib");
+        SourceManager sm;
+        auto id = sm.open(f.path);
+        REQUIRE(id);
+        std::filesystem::rename(other.path, f.path);
+        auto s = sm.stream(*id);
+        CHECK(drain(*s) == text);
+        CHECK(s->error().empty());
+    }
+    SECTION("a removed file: the mapping is streamed") {
+        auto f = std::make_unique<TempFile>(text);
+        SourceManager sm;
+        auto id = sm.open(f->path);
+        REQUIRE(id);
+        f.reset();
+        auto s = sm.stream(*id);
+        CHECK(drain(*s) == text);
+    }
 }
 
 TEST_CASE("open errors are reported, never thrown", "[source]") {

@@ -2,16 +2,22 @@
 // Source layer: mmap for regular files, read() for pipes and stdin, streaming gzip (zlib).
 //
 // Three kinds of input:
-//  - Mapped: a regular uncompressed file, mapped read-only. Its stream window is the whole
-//    file; fill() only drops the pages behind `keepFrom` (MADV_DONTNEED) so resident memory
-//    stays bounded on multi-gigabyte inputs.
+//  - Mapped: a regular uncompressed file, mapped read-only. contents(), residentBytes() and
+//    snippets see the whole mapping. Its stream (FileStreaming::Read, the default) reads
+//    the same bytes through a window with read(): on the machines we measured, faulting the
+//    pages of a mapping in (and dropping them again to bound resident memory) cost more
+//    than the kernel's copy into a buffer that stays in cache (docs/reader.md, "Fifth
+//    pass"). With FileStreaming::Map the window is the mapping itself and fill() only
+//    drops the pages behind `keepFrom` (MADV_DONTNEED).
 //  - Memory: an owned byte string (addMemory), uncompressed.
 //  - Read: anything else (gzip files, gzip memory, pipes, stdin). Streamed through a
-//    growable window: plain bytes are copied, gzip members are inflated one after another
-//    (multi-member gzip, as `cat a.gz b.gz` produces).
+//    growable window: plain bytes are read straight into it, gzip members are inflated
+//    one after another (multi-member gzip, as `cat a.gz b.gz` produces).
 // contents() materialises the whole decoded input once and caches it; later streams read
 // the cache.
 #include "rib/source.hpp"
+
+#include "rib/buffer_memory.hpp"
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -22,6 +28,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <limits>
 #include <ostream>
 
 namespace rib {
@@ -44,7 +51,10 @@ namespace {
 enum class Kind : std::uint8_t { Mapped, Memory, File, Stdin };
 
 constexpr std::size_t kReadChunk = std::size_t{1} << 18;      // 256 KiB per read()
-constexpr std::size_t kMinWindow = std::size_t{1} << 20;      // 1 MiB decoded window
+// Address space reserved for a stream's window up front. Only the pages the window uses
+// (about the largest request) are ever faulted in, and it never has to be copied to grow
+// unless one request is larger than this. A plain file of known size reserves its size.
+constexpr std::size_t kWindowReserve = std::size_t{64} << 20;
 constexpr std::uint64_t kReleaseStep = std::uint64_t{16} << 20;  // madvise every 16 MiB
 
 bool isGzipMagic(const unsigned char* p, std::size_t n) {
@@ -64,14 +74,21 @@ public:
 
 class FdInput final : public ByteInput {
 public:
-    FdInput(int fd, bool owned, std::string name) : m_fd(fd), m_owned(owned), m_name(std::move(name)) {}
+    /// Reads at most `limit` bytes (a mapped file's stream stops where its mapping ends).
+    FdInput(int fd, bool owned, std::string name, std::uint64_t limit = std::numeric_limits<std::uint64_t>::max())
+        : m_fd(fd), m_owned(owned), m_name(std::move(name)), m_remaining(limit) {}
     ~FdInput() override {
         if (m_owned && m_fd >= 0) ::close(m_fd);
     }
     long read(char* buf, std::size_t n) override {
+        n = static_cast<std::size_t>(std::min<std::uint64_t>(n, m_remaining));
+        if (n == 0) return 0;
         for (;;) {
             ssize_t r = ::read(m_fd, buf, n);
-            if (r >= 0) return static_cast<long>(r);
+            if (r >= 0) {
+                m_remaining -= static_cast<std::uint64_t>(r);
+                return static_cast<long>(r);
+            }
             if (errno == EINTR) continue;
             error = "cannot read '" + m_name + "': " + errnoText(errno);
             return -1;
@@ -82,6 +99,7 @@ private:
     int m_fd;
     bool m_owned;
     std::string m_name;
+    std::uint64_t m_remaining;
 };
 
 class MemoryInput final : public ByteInput {
@@ -107,9 +125,11 @@ struct SourceManager::Entry {
     std::filesystem::path path;
     Compression compression = Compression::None;
     bool compressionKnown = false;
-    // Mapped
+    // Mapped: the mapping, and the file's identity (a stream reopens it by path)
     const char* map = nullptr;
     std::size_t mapSize = 0;
+    dev_t device = 0;
+    ino_t inode = 0;
     // Memory: the raw bytes (compressed if gzip)
     std::string bytes;
     // Decoded whole input, once contents() ran (or stdin was read fully).
@@ -167,10 +187,13 @@ private:
 /// Registered with its Entry so lineText() can show snippets from the resident window.
 class SourceStreamRegistry final : public SourceStream {
 public:
-    SourceStreamRegistry(SourceManager::Entry& entry, std::unique_ptr<ByteInput> input)
+    /// `sizeLimit`: the input's size when known (a plain file), to reserve no more than it.
+    SourceStreamRegistry(SourceManager::Entry& entry, std::unique_ptr<ByteInput> input,
+                         std::uint64_t sizeLimit = kWindowReserve)
         : m_entry(entry), m_input(std::move(input)) {
         m_entry.activeOwner = this;
-        m_in.resize(kReadChunk);
+        // Room for the whole input plus one read, so reaching its end never regrows.
+        m_buf.grow(static_cast<std::size_t>(std::min<std::uint64_t>(sizeLimit, kWindowReserve)) + kReadChunk, 0);
         fill(0);
     }
     ~SourceStreamRegistry() override {
@@ -195,8 +218,7 @@ public:
                 m_base += drop;
             }
         }
-        if (m_buf.size() < kMinWindow) m_buf.resize(kMinWindow);
-        if (m_buf.size() - m_size < m_buf.size() / 4) m_buf.resize(m_buf.size() * 2);
+        if (m_buf.capacity() - m_size < m_buf.capacity() / 4) m_buf.grow(m_buf.capacity() * 2, m_size);
         std::size_t before = m_size;
         while (m_size == before && !m_done) step();
         publish();
@@ -206,6 +228,11 @@ public:
 private:
     // One unit of progress: read input and/or produce output into the window's free space.
     void step() {
+        if (m_entry.compressionKnown && m_entry.compression == Compression::None && m_inPos == m_inEnd) {
+            readPlain();
+            return;
+        }
+        if (m_in.empty()) m_in.resize(kReadChunk);
         if (m_inPos == m_inEnd && !m_inEof) {
             long r = m_input->read(m_in.data(), m_in.size());
             if (r < 0) {
@@ -241,7 +268,8 @@ private:
             m_entry.compressionKnown = true;
         }
         if (m_entry.compression == Compression::None) {
-            std::size_t k = std::min(m_inEnd - m_inPos, m_buf.size() - m_size);
+            // The bytes read while the compression was unknown; later reads bypass m_in.
+            std::size_t k = std::min(m_inEnd - m_inPos, m_buf.capacity() - m_size);
             std::memcpy(m_buf.data() + m_size, m_in.data() + m_inPos, k);
             m_inPos += k;
             m_size += k;
@@ -249,6 +277,27 @@ private:
             return;
         }
         inflateStep();
+    }
+
+    // Plain bytes go straight into the window: one copy (the kernel's), into memory that
+    // was just used and so is still in cache.
+    void readPlain() {
+        if (m_inEof) {
+            m_done = true;
+            return;
+        }
+        long r = m_input->read(m_buf.data() + m_size, std::min(m_buf.capacity() - m_size, kReadChunk));
+        if (r < 0) {
+            m_error = m_input->error;
+            m_done = true;
+            return;
+        }
+        if (r == 0) {
+            m_inEof = true;
+            m_done = true;
+            return;
+        }
+        m_size += static_cast<std::size_t>(r);
     }
 
     void inflateStep() {
@@ -304,7 +353,7 @@ private:
         m_z.next_in = reinterpret_cast<Bytef*>(m_in.data() + m_inPos);
         m_z.avail_in = static_cast<uInt>(m_inEnd - m_inPos);
         m_z.next_out = reinterpret_cast<Bytef*>(m_buf.data() + m_size);
-        m_z.avail_out = static_cast<uInt>(std::min<std::size_t>(m_buf.size() - m_size, 1u << 30));
+        m_z.avail_out = static_cast<uInt>(std::min<std::size_t>(m_buf.capacity() - m_size, 1u << 30));
         int rc = inflate(&m_z, Z_NO_FLUSH);
         std::size_t consumed = (m_inEnd - m_inPos) - m_z.avail_in;
         m_inPos += consumed;
@@ -324,10 +373,12 @@ private:
 
     SourceManager::Entry& m_entry;
     std::unique_ptr<ByteInput> m_input;
-    std::vector<char> m_in;
+    std::vector<char> m_in;   // staging for gzip, and until the compression is known
     std::size_t m_inPos = 0, m_inEnd = 0;
     bool m_inEof = false;
-    std::vector<char> m_buf;
+    // Never zero-filled: every byte is written by a read or inflate before data() shows it.
+    // Kept for the stream's life, so its pages are faulted in once.
+    RawBuffer<char> m_buf;
     std::size_t m_size = 0;
     std::uint64_t m_base = 0;
     bool m_done = false;
@@ -381,6 +432,8 @@ std::optional<FileId> SourceManager::open(const std::filesystem::path& path, Ope
                 e->kind = Kind::Mapped;
                 e->map = static_cast<const char*>(p);
                 e->mapSize = static_cast<std::size_t>(st.st_size);
+                e->device = st.st_dev;
+                e->inode = st.st_ino;
             }
         } else {
             e->kind = Kind::Memory;   // empty file
@@ -443,6 +496,9 @@ std::unique_ptr<SourceStream> SourceManager::stream(FileId id) {
     if (e.decoded) return std::make_unique<WholeStream>(*e.decoded, false);
     switch (e.kind) {
     case Kind::Mapped:
+        if (m_fileStreaming == FileStreaming::Read) {
+            if (auto s = readMappedFile(e)) return s;
+        }
         return std::make_unique<WholeStream>(std::string_view(e.map, e.mapSize), true);
     case Kind::Memory:
         if (e.compression == Compression::None) return std::make_unique<WholeStream>(e.bytes, false);
@@ -479,6 +535,26 @@ std::unique_ptr<SourceStream> SourceManager::stream(FileId id) {
     return std::make_unique<WholeStream>(std::string_view{}, false);
 }
 
+std::unique_ptr<SourceStream> SourceManager::readMappedFile(Entry& e) {
+    // Reopened by path, so it must still be the file that was mapped (not one renamed over
+    // it since): otherwise the stream and the snippets would disagree. Then the mapping is
+    // streamed instead. Reads stop at the mapped size for the same reason.
+    const int fd = ::open(e.path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return nullptr;
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_dev != e.device || st.st_ino != e.inode) {
+        ::close(fd);
+        return nullptr;
+    }
+    ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
+    return std::make_unique<SourceStreamRegistry>(e, std::make_unique<FdInput>(fd, true, e.name, e.mapSize),
+                                                  e.mapSize);
+}
+
+void SourceManager::setFileStreaming(FileStreaming mode) { m_fileStreaming = mode; }
+
+FileStreaming SourceManager::fileStreaming() const { return m_fileStreaming; }
+
 std::optional<std::string_view> SourceManager::contents(FileId id, std::string* error) {
     if (id >= m_entries.size()) {
         if (error) *error = "no such input";
@@ -508,50 +584,66 @@ std::optional<std::string_view> SourceManager::contents(FileId id, std::string* 
 
 namespace {
 
-/// The bytes of an input available without reading: the whole input, or the window of the
-/// stream reading it, which starts at absolute offset `base`. False if there are none.
-bool residentBuffer(const auto& e, std::string_view& buf, std::uint64_t& base) {   // an Entry
-    base = 0;
-    if (e.decoded) {
-        buf = *e.decoded;
-    } else if (e.kind == Kind::Mapped) {
-        buf = std::string_view(e.map, e.mapSize);
-    } else if (e.kind == Kind::Memory && e.compression == Compression::None) {
-        buf = e.bytes;
-    } else if (e.activeOwner) {
-        buf = e.activeWindow;
-        base = e.activeBase;
-    } else {
-        return false;
-    }
-    return true;
+/// The whole input when it is in memory or mapped.
+std::optional<std::string_view> wholeInput(const auto& e) {   // an Entry
+    if (e.decoded) return std::string_view(*e.decoded);
+    if (e.kind == Kind::Mapped) return std::string_view(e.map, e.mapSize);
+    if (e.kind == Kind::Memory && e.compression == Compression::None) return std::string_view(e.bytes);
+    return std::nullopt;
+}
+
+/// The window of the stream reading the input, if one is (it starts at offset `base`).
+std::optional<std::string_view> streamWindow(const auto& e, std::uint64_t& base) {
+    if (!e.activeOwner) return std::nullopt;
+    base = e.activeBase;
+    return e.activeWindow;
+}
+
+/// The line around `pos` in `buf` (the bytes from offset `base`), or nullopt if `buf` does
+/// not hold its start (a window may begin mid-line). `cut`: `buf` ends before the line does.
+std::optional<std::string_view> lineAround(std::string_view buf, std::uint64_t base, std::uint64_t pos, bool& cut) {
+    if (pos < base || pos - base > buf.size()) return std::nullopt;
+    std::size_t b = static_cast<std::size_t>(pos - base);
+    std::size_t end = b;
+    while (b > 0 && buf[b - 1] != '\n' && buf[b - 1] != '\r') --b;
+    if (b == 0 && base > 0) return std::nullopt;
+    while (end < buf.size() && buf[end] != '\n' && buf[end] != '\r') ++end;
+    cut = end == buf.size();
+    return buf.substr(b, end - b);
 }
 
 }  // namespace
 
+// Both prefer the window of a stream reading the input: its bytes are in memory, while a
+// mapping's page may have to be faulted in, and would then stay resident.
+
 std::optional<std::string_view> SourceManager::residentBytes(const SourceRange& range) const {
     if (!range.valid() || range.file >= m_entries.size() || range.end < range.begin) return std::nullopt;
-    std::string_view buf;
+    const Entry& e = *m_entries[range.file];
+    auto slice = [&](std::string_view buf, std::uint64_t base) -> std::optional<std::string_view> {
+        if (range.begin < base || range.end - base > buf.size()) return std::nullopt;
+        return buf.substr(static_cast<std::size_t>(range.begin - base), static_cast<std::size_t>(range.end - range.begin));
+    };
     std::uint64_t base = 0;
-    if (!residentBuffer(*m_entries[range.file], buf, base)) return std::nullopt;
-    if (range.begin < base || range.end - base > buf.size()) return std::nullopt;
-    return buf.substr(static_cast<std::size_t>(range.begin - base), static_cast<std::size_t>(range.end - range.begin));
+    if (auto window = streamWindow(e, base)) {
+        if (auto bytes = slice(*window, base)) return bytes;
+    }
+    if (auto all = wholeInput(e)) return slice(*all, 0);
+    return std::nullopt;
 }
 
 std::optional<std::string_view> SourceManager::lineText(const SourceRange& range) const {
     if (!range.valid() || range.file >= m_entries.size() || range.isBinary()) return std::nullopt;
-    std::string_view buf;
+    const Entry& e = *m_entries[range.file];
+    const std::optional<std::string_view> all = wholeInput(e);
+    bool cut = false;
     std::uint64_t base = 0;
-    if (!residentBuffer(*m_entries[range.file], buf, base)) return std::nullopt;
-    if (range.begin < base || range.begin > base + buf.size()) return std::nullopt;
-    std::size_t pos = static_cast<std::size_t>(range.begin - base);
-    std::size_t b = pos;
-    while (b > 0 && buf[b - 1] != '\n' && buf[b - 1] != '\r') --b;
-    // A streamed window may start mid-line: then the line is not fully resident.
-    if (b == 0 && base > 0) return std::nullopt;
-    std::size_t end = pos;
-    while (end < buf.size() && buf[end] != '\n' && buf[end] != '\r') ++end;
-    return buf.substr(b, end - b);
+    if (auto window = streamWindow(e, base)) {
+        // A line the window cuts short is taken whole from the input when that is resident.
+        if (auto line = lineAround(*window, base, range.begin, cut); line && (!cut || !all)) return line;
+    }
+    if (all) return lineAround(*all, 0, range.begin, cut);
+    return std::nullopt;
 }
 
 }  // namespace rib

@@ -115,7 +115,7 @@ private:
     Raw m_cur;
     std::vector<Raw> m_raws;
     FloatBuffer m_floats;
-    std::vector<NumberSpelling> m_spellings;   // in step with m_floats when m_keepSpellings
+    SpellingBuffer m_spellings;   // in step with m_floats when m_keepSpellings
     bool m_keepSpellings = false;
     IntBuffer m_ints;
     std::vector<StrRef> m_strs;

@@ -16,10 +16,7 @@
 #include <utility>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
+#include "rib/buffer_memory.hpp"
 #include "rib/lexer.hpp"
 
 namespace rib {
@@ -43,9 +40,9 @@ std::string_view toString(SyntaxKind k) {
 namespace {
 
 /// Reserves room for `n` elements without throwing (a smaller estimate, then none, if the
-/// address space is short) and asks Linux for transparent huge pages on the buffer: a
-/// document of a 50 MB scene is ~400 MB of tokens, and 4 KiB page faults cost more than
-/// the lexing (THP is usually in `madvise` mode, so nothing happens without asking).
+/// address space is short) and asks for transparent huge pages on the buffer: a document
+/// of a 50 MB scene is ~400 MB of tokens, and 4 KiB page faults cost more than the lexing
+/// (THP is usually in `madvise` mode, so nothing happens without asking).
 template <class T>
 void reserveLarge(std::vector<T>& v, std::size_t n) {
     try {
@@ -57,13 +54,7 @@ void reserveLarge(std::vector<T>& v, std::size_t n) {
             return;
         }
     }
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-    const auto b = reinterpret_cast<std::uintptr_t>(v.data());
-    const std::uintptr_t e = b + v.capacity() * sizeof(T);
-    const std::uintptr_t hb = (b + kHuge - 1) & ~(kHuge - 1), he = e & ~(kHuge - 1);
-    if (he > hb) ::madvise(reinterpret_cast<void*>(hb), he - hb, MADV_HUGEPAGE);   // advice only
-#endif
+    adviseHugePages(v.data(), v.capacity() * sizeof(T));
 }
 
 /// The whole decoded input as one window.
@@ -445,29 +436,25 @@ Document parseDocument(SourceManager& sources, FileId file, DiagnosticEngine& di
 namespace {
 
 /// The reader's token storage: a vector whose growth neither zero-fills nor checks capacity
-/// per token on the number-run path (room is made for a block of tokens at once).
+/// per token on the number-run path (room is made for a block of tokens at once). Big
+/// requests make it megabytes: buffer memory (huge pages where available).
 class TokenBuffer {
 public:
-    TokenBuffer() = default;
-    TokenBuffer(const TokenBuffer&) = delete;
-    TokenBuffer& operator=(const TokenBuffer&) = delete;
-    ~TokenBuffer() { ::operator delete(m_data); }
-
     std::size_t size() const { return m_size; }
-    std::size_t capacity() const { return m_cap; }
+    std::size_t capacity() const { return m_storage.capacity(); }
     bool empty() const { return m_size == 0; }
-    ItemToken* data() { return m_data; }
-    const ItemToken* data() const { return m_data; }
-    ItemToken& operator[](std::size_t k) { return m_data[k]; }
-    ItemToken& back() { return m_data[m_size - 1]; }
+    ItemToken* data() { return m_storage.data(); }
+    const ItemToken* data() const { return m_storage.data(); }
+    ItemToken& operator[](std::size_t k) { return data()[k]; }
+    ItemToken& back() { return data()[m_size - 1]; }
     void clear() { m_size = 0; }
     /// Room for `n` more tokens; returns where the next one goes.
     ItemToken* reserveMore(std::size_t n) {
-        if (m_cap - m_size < n) grow(m_size + n);
-        return m_data + m_size;
+        if (capacity() - m_size < n) m_storage.grow(std::max({m_size + n, capacity() * 2, std::size_t{1024}}), m_size);
+        return data() + m_size;
     }
     /// Keeps the tokens written through reserveMore() up to `end`.
-    void commit(const ItemToken* end) { m_size = static_cast<std::size_t>(end - m_data); }
+    void commit(const ItemToken* end) { m_size = static_cast<std::size_t>(end - data()); }
     void push_back(const ItemToken& t) { *reserveMore(1) = t, ++m_size; }
     ItemToken& emplace_back() {
         ItemToken* t = reserveMore(1);
@@ -481,22 +468,13 @@ public:
         push_back(t);
     }
     void eraseFront(std::size_t n) {
-        std::memmove(m_data, m_data + n, (m_size - n) * sizeof(ItemToken));
+        std::memmove(data(), data() + n, (m_size - n) * sizeof(ItemToken));
         m_size -= n;
     }
 
 private:
-    void grow(std::size_t need) {
-        const std::size_t cap = std::max({need, m_cap * 2, std::size_t{1024}});
-        auto* fresh = static_cast<ItemToken*>(::operator new(cap * sizeof(ItemToken)));   // implicit-lifetime type
-        if (m_size) std::memcpy(fresh, m_data, m_size * sizeof(ItemToken));
-        ::operator delete(m_data);
-        m_data = fresh;
-        m_cap = cap;
-    }
-    ItemToken* m_data = nullptr;
+    RawBuffer<ItemToken> m_storage;
     std::size_t m_size = 0;
-    std::size_t m_cap = 0;
 };
 
 }  // namespace

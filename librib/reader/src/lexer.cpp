@@ -422,12 +422,21 @@ struct ShortNumber {
     unsigned fractionDigits;   // how many of them follow the point
 };
 
+/// 10^-k rounded to double.
+constexpr double kInversePow10[] = {1e0,  1e-1,  1e-2,  1e-3,  1e-4,  1e-5,  1e-6,  1e-7, 1e-8,
+                                    1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14, 1e-15, 1e-16};
+
 /// The result of a short form once its digits are known: m (all digits, the point removed)
 /// and n2 digits after the point. False where scanNumber must decide: an integer beyond 32
 /// bits, a mantissa that double cannot hold exactly, a double quotient on a float rounding
 /// midpoint. Otherwise exact: m and 10^n2 (n2 <= 16) are exact doubles, the division rounds
 /// once, and narrowing a double that is not a float midpoint rounds as the real value would.
 /// (m >= 1 and n2 <= 16 keep the quotient far above the subnormal range.)
+///
+/// The division is only done near a midpoint: m * 10^-n2 is within 3 units in the last
+/// place of the quotient (one rounding in the table, one in the product), so unless it lies
+/// within 8 units of a float midpoint it narrows to the same float, for a multiply's
+/// latency instead of a division's.
 [[gnu::always_inline]] inline bool finishShortNumber(std::uint64_t m, unsigned n2, bool real, bool neg,
                                                      const char* end, ShortNumber& out) {
     out.end = end;
@@ -442,8 +451,11 @@ struct ShortNumber {
         return true;
     }
     if (m >= (std::uint64_t{1} << 53)) return false;
-    const double d = static_cast<double>(m) / kPow10[n2];
-    if ((std::bit_cast<std::uint64_t>(d) & 0x1FFFFFFFu) == 0x10000000u) return false;
+    double d = static_cast<double>(m) * kInversePow10[n2];
+    if ((std::bit_cast<std::uint64_t>(d) & 0x1FFFFFFFu) - (0x10000000u - 8) <= 16) [[unlikely]] {
+        d = static_cast<double>(m) / kPow10[n2];
+        if ((std::bit_cast<std::uint64_t>(d) & 0x1FFFFFFFu) == 0x10000000u) return false;
+    }
     const float f = static_cast<float>(d);
     out.i = 0;
     // The sign by flipping its bit, not by a branch: signs are as random as the data.
@@ -768,7 +780,7 @@ struct BlockMasks {
 
 template <bool kSpans, bool kSpellings>
 Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
-                                   std::vector<NumberSpan>* spans, std::vector<NumberSpelling>* spellings) {
+                                   std::vector<NumberSpan>* spans, SpellingBuffer* spellings) {
     static_assert(!(kSpans && kSpellings));
     NumberRun run;
     const char* q = m_data + (m_pos - m_base);
@@ -1025,7 +1037,7 @@ Lexer::NumberRun Lexer::numberRun(FloatBuffer& floats, IntBuffer& ints, bool int
 }
 
 Lexer::NumberRun Lexer::numberRun(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
-                                  std::vector<NumberSpelling>& spellings) {
+                                  SpellingBuffer& spellings) {
     return runNumbers<false, true>(floats, ints, intsActive, nullptr, &spellings);
 }
 

@@ -43,13 +43,26 @@ std::ostream& operator<<(std::ostream&, const SourceRange&);
 /// from the file name: real files named `.rib` are often gzip.
 enum class Compression : std::uint8_t { None, Gzip };
 
+/// How SourceManager::stream() reads a regular uncompressed file. open() maps the file in
+/// both cases, so contents(), residentBytes() and diagnostic snippets always see all of it.
+enum class FileStreaming : std::uint8_t {
+    /// Through a window filled by read() (the default): the kernel copies the file into a
+    /// buffer that stays in cache, and no page of the mapping is faulted in. The faster of
+    /// the two on every input measured (docs/reader.md, "Fifth pass"), ASCII and binary.
+    Read,
+    /// The mapping itself is the window: tokens point into it, and fill() gives back the
+    /// pages behind the parser so resident memory stays bounded.
+    Map,
+};
+
 /// A bounded window over one input's decoded bytes, for streaming parsers.
 ///
 /// The window holds bytes [base(), base() + data().size()). `fill(keepFrom)` makes more bytes
 /// resident: bytes before `keepFrom` may be discarded and the resident bytes may move, so a
-/// consumer keeps offsets, not pointers, across calls to fill(). For a memory-mapped file the
-/// window is the whole file and fill() only tells the kernel that pages before `keepFrom`
-/// are no longer needed (so resident memory stays bounded on multi-gigabyte files).
+/// consumer keeps offsets, not pointers, across calls to fill(). For a mapped file streamed
+/// with FileStreaming::Map the window is the whole file and fill() only tells the kernel
+/// that pages before `keepFrom` are no longer needed (so resident memory stays bounded on
+/// multi-gigabyte files).
 class SourceStream {
 public:
     virtual ~SourceStream() = default;
@@ -77,8 +90,8 @@ public:
     SourceManager(const SourceManager&) = delete;
     SourceManager& operator=(const SourceManager&) = delete;
 
-    /// Opens a file: memory-mapped when it is a regular uncompressed file, otherwise read.
-    /// gzip is detected by its magic bytes and decompressed on the fly. Returns the id, or an
+    /// Opens a file: memory-mapped when it is a regular uncompressed file (stream() still
+    /// reads it, see FileStreaming), otherwise read. gzip is detected by its magic bytes and decompressed on the fly. Returns the id, or an
     /// error; never throws on I/O failure.
     std::optional<FileId> open(const std::filesystem::path& path, OpenError* error = nullptr);
     /// Standard input, read as a stream (pipes cannot be mapped); named "<stdin>" unless
@@ -98,6 +111,9 @@ public:
     /// A new streaming window over the input, positioned at its start. Each call starts
     /// over (stdin can be streamed once only; later calls see what contents() kept).
     std::unique_ptr<SourceStream> stream(FileId);
+    /// How stream() reads regular uncompressed files (default Read); for streams made after.
+    void setFileStreaming(FileStreaming);
+    FileStreaming fileStreaming() const;
     /// The whole decoded input (decompressing gzip fully on first use). Stable for the
     /// SourceManager's lifetime. Returns nullopt and sets `error` if reading failed.
     std::optional<std::string_view> contents(FileId, std::string* error = nullptr);
@@ -113,7 +129,9 @@ public:
 
 private:
     struct Entry;
+    std::unique_ptr<SourceStream> readMappedFile(Entry&);
     std::vector<std::unique_ptr<Entry>> m_entries;
+    FileStreaming m_fileStreaming = FileStreaming::Read;
     friend class SourceStreamRegistry;
 };
 

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rib/buffer_memory.hpp"
 #include "rib/diagnostics.hpp"
 #include "rib/request.hpp"
 #include "rib/source.hpp"
@@ -72,10 +73,12 @@ struct Token {
 };
 
 /// std::allocator, except that resize() leaves new elements of trivial types
-/// uninitialised: the number buffers grow in chunks that are written at once, so
-/// zero-filling them first was wasted work (a few percent of a parse).
+/// uninitialised (the number buffers grow in chunks that are written at once, so
+/// zero-filling them first was wasted work: a few percent of a parse), and that big
+/// buffers are buffer memory (huge pages where available, see buffer_memory.hpp).
 template <class T>
 struct UninitialisedAllocator : std::allocator<T> {
+    static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
     template <class U>
     struct rebind {
         using other = UninitialisedAllocator<U>;
@@ -83,6 +86,8 @@ struct UninitialisedAllocator : std::allocator<T> {
     UninitialisedAllocator() = default;
     template <class U>
     UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+    T* allocate(std::size_t n) { return static_cast<T*>(allocateBufferMemory(n * sizeof(T))); }
+    void deallocate(T* p, std::size_t n) noexcept { releaseBufferMemory(p, n * sizeof(T)); }
     template <class U>
     void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
         ::new (static_cast<void*>(p)) U;
@@ -95,6 +100,7 @@ struct UninitialisedAllocator : std::allocator<T> {
 /// The buffers number runs append to.
 using FloatBuffer = std::vector<float, UninitialisedAllocator<float>>;
 using IntBuffer = std::vector<std::int32_t, UninitialisedAllocator<std::int32_t>>;
+using SpellingBuffer = std::vector<NumberSpelling, UninitialisedAllocator<NumberSpelling>>;
 
 struct LexOptions {
     /// Keep backslashes in ASCII strings verbatim (no escape processing; `"` always ends a
@@ -147,7 +153,7 @@ public:
     /// numberRun that also appends to `spellings` how each number was written (in step with
     /// `floats`, which must be the same size on entry): ParseOptions::keepNumberSpellings.
     NumberRun numberRun(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
-                        std::vector<NumberSpelling>& spellings);
+                        SpellingBuffer& spellings);
 
     /// One past the last resident byte of the window (absolute offset).
     std::uint64_t windowEnd() const { return m_base + m_size; }
@@ -186,7 +192,7 @@ private:
     enum class Scan : std::uint8_t { Done, NeedMore, Skip };
     template <bool kSpans, bool kSpellings>
     NumberRun runNumbers(FloatBuffer& floats, IntBuffer& ints, bool intsActive,
-                         std::vector<NumberSpan>* spans, std::vector<NumberSpelling>* spellings);
+                         std::vector<NumberSpan>* spans, SpellingBuffer* spellings);
     bool refill();
     void syncWindow();
     Scan scanNumber(const char* p, const char* end, Token& t);

@@ -29,8 +29,10 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
+#include "rib/buffer_memory.hpp"
 #include "rib/diagnostics.hpp"
 #include "rib/handler.hpp"
 #include "rib/source.hpp"
@@ -63,40 +65,39 @@ public:
     ByteBuffer& operator=(const ByteBuffer& o) {
         if (this != &o) {
             m_size = 0;
-            reserve(o.m_cap);
-            if (o.m_size) std::memcpy(m_data.get(), o.m_data.get(), o.m_size);
+            reserve(o.capacity());
+            if (o.m_size) std::memcpy(data(), o.data(), o.m_size);
             m_size = o.m_size;
         }
         return *this;
     }
-    ByteBuffer(ByteBuffer&&) noexcept = default;
-    ByteBuffer& operator=(ByteBuffer&&) noexcept = default;
+    ByteBuffer(ByteBuffer&& o) noexcept : m_storage(std::move(o.m_storage)), m_size(std::exchange(o.m_size, 0)) {}
+    ByteBuffer& operator=(ByteBuffer&& o) noexcept {
+        m_storage = std::move(o.m_storage);
+        m_size = std::exchange(o.m_size, 0);
+        return *this;
+    }
 
     std::size_t size() const { return m_size; }
+    std::size_t capacity() const { return m_storage.capacity(); }
     bool empty() const { return m_size == 0; }
-    char* data() { return m_data.get(); }
-    const char* data() const { return m_data.get(); }
+    char* data() { return m_storage.data(); }
+    const char* data() const { return m_storage.data(); }
     void clear() { m_size = 0; }
-    operator std::string_view() const { return {m_data.get(), m_size}; }
+    operator std::string_view() const { return {data(), m_size}; }
 
-    void reserve(std::size_t cap) {
-        if (cap <= m_cap) return;
-        auto fresh = std::make_unique_for_overwrite<char[]>(cap);
-        if (m_size) std::memcpy(fresh.get(), m_data.get(), m_size);
-        m_data = std::move(fresh);
-        m_cap = cap;
-    }
+    void reserve(std::size_t cap) { m_storage.grow(cap, m_size); }
     /// Room for `n` more bytes; returns where they go (the size is unchanged until commit).
     char* extend(std::size_t n) {
-        if (m_cap - m_size < n) reserve(std::max(m_cap * 2, m_size + n));
-        return m_data.get() + m_size;
+        if (capacity() - m_size < n) reserve(std::max(capacity() * 2, m_size + n));
+        return data() + m_size;
     }
     /// Keeps the bytes written through extend() up to `end`.
-    void commit(const char* end) { m_size = static_cast<std::size_t>(end - m_data.get()); }
+    void commit(const char* end) { m_size = static_cast<std::size_t>(end - data()); }
 
     void push_back(char c) {
-        if (m_size == m_cap) reserve(std::max<std::size_t>(m_cap * 2, 64));
-        m_data[m_size++] = c;
+        if (m_size == capacity()) reserve(std::max<std::size_t>(capacity() * 2, 64));
+        data()[m_size++] = c;
     }
     void append(const char* p, std::size_t n) {
         char* d = extend(n);
@@ -111,9 +112,8 @@ public:
     }
 
 private:
-    std::unique_ptr<char[]> m_data;
+    RawBuffer<char> m_storage;
     std::size_t m_size = 0;
-    std::size_t m_cap = 0;
 };
 
 /// Base of the encoders: owns an output buffer that is handed to the sink in large chunks.
