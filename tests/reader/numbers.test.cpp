@@ -215,6 +215,9 @@ TEST_CASE("number runs give next()'s values for every binary number code", "[num
     // Random 0200-0203 integers, 0204-0217 fixed point and 0244 floats, in groups of one
     // kind (as writers emit them), each compared with the token next() makes. An array of
     // integers only checks the integer values too (a run keeps them until its first real).
+    // Half the integer groups keep one width, as mesh indices do: runs of eight or more of
+    // one code are decoded eight at a time, so those groups reach that path, with every
+    // length and position against the end of the array.
     std::mt19937_64 rng(4242);
     auto makeArray = [&](bool integersOnly, std::size_t& count) {
         std::string text = "[";
@@ -222,6 +225,8 @@ TEST_CASE("number runs give next()'s values for every binary number code", "[num
         for (int group = 0; group < 400; ++group) {
             const unsigned kind = integersOnly ? 0 : static_cast<unsigned>(rng() % 3);
             const int n = 1 + static_cast<int>(rng() % 30);
+            const bool oneWidth = rng() % 2 == 0;
+            const unsigned groupWidth = static_cast<unsigned>(rng() % 4);
             for (int k = 0; k < n; ++k, ++count) {
                 if (kind == 2) {
                     text += static_cast<char>(0244);
@@ -229,7 +234,7 @@ TEST_CASE("number runs give next()'s values for every binary number code", "[num
                     if ((bits & 0x7F800000u) == 0x7F800000u) bits &= 0xBFFFFFFFu;   // no NaN or Inf
                     for (int s = 24; s >= 0; s -= 8) text += static_cast<char>((bits >> s) & 0xFF);
                 } else {
-                    const unsigned width = static_cast<unsigned>(rng() % 4);
+                    const unsigned width = oneWidth ? groupWidth : static_cast<unsigned>(rng() % 4);
                     const unsigned fraction = kind == 0 ? 0 : 1 + static_cast<unsigned>(rng() % 3);
                     text += static_cast<char>(0200 + 4 * fraction + width);
                     for (unsigned b = 0; b <= width; ++b) text += static_cast<char>(rng() & 0xFF);

@@ -930,6 +930,43 @@ Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool in
             while (end - b >= 8 && fout != flimit) {
                 prefetchAhead(b);
                 const unsigned code = static_cast<unsigned char>(*b);
+                if (code - 0200u <= 3u) {
+                    // Integers of one width come in runs (mesh indices are all 0201, say):
+                    // where each of the next eight starts is known without decoding the ones
+                    // before, so they convert side by side instead of in a chain through
+                    // each one's length.
+                    const unsigned width = code - 0200u + 1, stride = width + 1;
+                    const unsigned drop = 8 * (4 - width), extend = 32 - 8 * width;
+                    bool batch = end - b >= 8 * static_cast<std::ptrdiff_t>(stride) + 4 && flimit - fout >= 8;
+                    for (unsigned k = 1; batch && k < 8; ++k) batch = static_cast<unsigned char>(b[k * stride]) == code;
+                    if (batch) {
+                        std::int64_t v[8];
+                        bool fits = true;
+                        for (unsigned k = 0; k < 8; ++k) {
+                            std::uint32_t raw;
+                            std::memcpy(&raw, b + k * stride + 1, 4);
+                            raw = __builtin_bswap32(raw) >> drop;
+                            // Signed: the top bit of the width extends; unsigned: as read,
+                            // and a 4-byte one beyond 32 bits is next()'s to report.
+                            v[k] = m_options.unsignedBinaryIntegers
+                                       ? std::int64_t{raw}
+                                       : std::int64_t{static_cast<std::int32_t>(raw << extend) >> extend};
+                            fits &= v[k] <= std::int64_t{0x7FFFFFFF};
+                        }
+                        if (fits) {
+                            for (unsigned k = 0; k < 8; ++k) {
+                                *fout++ = static_cast<float>(v[k]);
+                                spell(NumberSpelling::exact());
+                            }
+                            if (takeInts) {
+                                for (unsigned k = 0; k < 8; ++k) *iout++ = static_cast<std::int32_t>(v[k]);
+                            }
+                            run.count += 8;
+                            b += 8 * stride;
+                            continue;
+                        }
+                    }
+                }
                 std::uint32_t word;
                 std::memcpy(&word, b + 1, 4);
                 word = __builtin_bswap32(word);
