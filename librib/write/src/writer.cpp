@@ -360,14 +360,15 @@ void BinaryEncoder::putString(std::string_view s) {
 void BinaryEncoder::putInt(std::int32_t v) {
     // Non-negative values in the shortest width whose top bit is clear, so readers that do
     // not sign-extend (Aqsis) agree; negative values in the 4-byte form (facts §2.5, D1).
-    if (v >= 0 && v < 0x80)
-        putCode(m_buf, 0200, static_cast<std::uint64_t>(v), 1);
-    else if (v >= 0 && v < 0x8000)
-        putCode(m_buf, 0201, static_cast<std::uint64_t>(v), 2);
-    else if (v >= 0 && v < 0x800000)
-        putCode(m_buf, 0202, static_cast<std::uint64_t>(v), 3);
-    else
-        putCode(m_buf, 0203, static_cast<std::uint32_t>(v), 4);
+    const auto u = static_cast<std::uint32_t>(v);
+    const unsigned width = u < 0x80 ? 1 : u < 0x8000 ? 2 : u < 0x800000 ? 3 : 4;   // negatives: 4
+    // The code, then the value's `width` low bytes big-endian: one 5-byte store, of which
+    // 1 + width bytes are kept (mesh indices are most of a binary file's integers).
+    char* d = m_buf.extend(5);
+    d[0] = static_cast<char>(0200 + width - 1);
+    const std::uint32_t bytes = __builtin_bswap32(u << (8 * (4 - width)));
+    std::memcpy(d + 1, &bytes, 4);
+    m_buf.commit(d + 1 + width);
 }
 
 void BinaryEncoder::putFloat(float f) {
