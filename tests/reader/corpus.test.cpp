@@ -24,8 +24,10 @@ struct FileResult {
     std::map<std::string, int> warnings;
 };
 
-FileResult parseCorpusFile(const std::filesystem::path& p, bool follow) {
+FileResult parseCorpusFile(const std::filesystem::path& p, bool follow,
+                           FileStreaming streaming = FileStreaming::Read) {
     SourceManager sm;
+    sm.setFileStreaming(streaming);
     CollectingSink sink;
     DiagnosticEngine de(sink, sm);
     auto id = sm.open(p);
@@ -79,6 +81,18 @@ TEST_CASE("shared corpus: every RIB file parses with exactly the expected errors
         } else {
             CHECK(r.warnings.empty());
         }
+    }
+}
+
+TEST_CASE("shared corpus: streaming the mapping gives what the read window gives", "[corpus]") {
+    LIBRIB_REQUIRE_SHARED_CORPUS();
+    for (const auto& f : test::sharedRibFiles()) {
+        INFO(corpusName(f));
+        const FileResult read = parseCorpusFile(f, true);
+        const FileResult mapped = parseCorpusFile(f, true, FileStreaming::Map);
+        CHECK(read.lines == mapped.lines);
+        CHECK(read.errors == mapped.errors);
+        CHECK(read.warnings == mapped.warnings);
     }
 }
 
