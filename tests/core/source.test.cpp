@@ -117,6 +117,19 @@ TEST_CASE("regular files are mapped for contents and snippets, and streamed thro
     CHECK(*sm.contents(*id) == text);
 }
 
+TEST_CASE("a file's read window holds all of it without moving when nothing may be dropped", "[source]") {
+    // As for a file that is one request: keepFrom stays at 0 to the end.
+    const std::string text = bigText(3u << 20);
+    TempFile f(text);
+    SourceManager sm;
+    auto id = sm.open(f.path);
+    REQUIRE(id);
+    auto s = sm.stream(*id);
+    const char* start = s->data().data();
+    while (s->fill(0)) CHECK(s->data().data() == start);
+    CHECK(s->data() == text);
+}
+
 TEST_CASE("FileStreaming::Map streams the mapping itself, and fill releases nothing visible", "[source]") {
     const std::string text = bigText(40u << 20);   // 40 MiB: crosses the 16 MiB release step
     TempFile f(text);

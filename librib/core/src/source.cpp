@@ -192,7 +192,6 @@ public:
                          std::uint64_t sizeLimit = kWindowReserve)
         : m_entry(entry), m_input(std::move(input)) {
         m_entry.activeOwner = this;
-        // Room for the whole input plus one read, so reaching its end never regrows.
         m_buf.grow(static_cast<std::size_t>(std::min<std::uint64_t>(sizeLimit, kWindowReserve)) + kReadChunk, 0);
         fill(0);
     }
@@ -218,7 +217,10 @@ public:
                 m_base += drop;
             }
         }
-        if (m_buf.capacity() - m_size < m_buf.capacity() / 4) m_buf.grow(m_buf.capacity() * 2, m_size);
+        // Grow only when not even one read fits: a file's window, reserved at its size plus
+        // one read, then never regrows, even when one request is the whole file.
+        if (m_buf.capacity() - m_size < std::min(m_buf.capacity() / 4, kReadChunk))
+            m_buf.grow(m_buf.capacity() * 2, m_size);
         std::size_t before = m_size;
         while (m_size == before && !m_done) step();
         publish();
