@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Memory for the large buffers a parse writes front to back: stream windows and the number
-// arrays of big requests.
+// Memory for the large buffers that parsing and writing fill front to back: stream windows,
+// the number arrays of big requests, the document's tokens, the writers' output.
 #pragma once
 
 #include <cstddef>

@@ -91,8 +91,8 @@ public:
     SourceManager& operator=(const SourceManager&) = delete;
 
     /// Opens a file: memory-mapped when it is a regular uncompressed file (stream() still
-    /// reads it, see FileStreaming), otherwise read. gzip is detected by its magic bytes and decompressed on the fly. Returns the id, or an
-    /// error; never throws on I/O failure.
+    /// reads it, see FileStreaming), otherwise read. gzip is detected by its magic bytes and
+    /// decompressed on the fly. Returns the id, or an error; never throws on I/O failure.
     std::optional<FileId> open(const std::filesystem::path& path, OpenError* error = nullptr);
     /// Standard input, read as a stream (pipes cannot be mapped); named "<stdin>" unless
     /// `displayName` is given (e.g. an editor's --stdin-filename).
