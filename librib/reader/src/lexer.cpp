@@ -83,6 +83,14 @@ inline std::uint64_t readBE(const char* p, unsigned n) {
 /// Binary codes numberRun decodes itself: integers, fixed point and 32-bit floats.
 inline bool isBinaryNumber(unsigned char c) { return (c >= 0200 && c <= 0217) || c == 0244; }
 
+/// The value of a binary integer or fixed-point operand: its `width` (1-4) big-endian bytes,
+/// in the low bits of `raw`. Signed unless `unsignedInts` (LexOptions::unsignedBinaryIntegers,
+/// docs/reader.md), when a 4-byte one may exceed 32 bits.
+inline std::int64_t binaryOperand(std::uint32_t raw, unsigned width, bool unsignedInts) {
+    const unsigned extend = 32 - 8 * width;
+    return unsignedInts ? std::int64_t{raw} : std::int64_t{static_cast<std::int32_t>(raw << extend) >> extend};
+}
+
 inline float floatFromBE(const char* p) {
     return std::bit_cast<float>(static_cast<std::uint32_t>(readBE(p, 4)));
 }
@@ -936,7 +944,7 @@ Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool in
                     // before, so they convert side by side instead of in a chain through
                     // each one's length.
                     const unsigned width = code - 0200u + 1, stride = width + 1;
-                    const unsigned drop = 8 * (4 - width), extend = 32 - 8 * width;
+                    const unsigned drop = 8 * (4 - width);
                     bool batch = end - b >= 8 * static_cast<std::ptrdiff_t>(stride) + 4 && flimit - fout >= 8;
                     for (unsigned k = 1; batch && k < 8; ++k) batch = static_cast<unsigned char>(b[k * stride]) == code;
                     if (batch) {
@@ -945,13 +953,8 @@ Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool in
                         for (unsigned k = 0; k < 8; ++k) {
                             std::uint32_t raw;
                             std::memcpy(&raw, b + k * stride + 1, 4);
-                            raw = __builtin_bswap32(raw) >> drop;
-                            // Signed: the top bit of the width extends; unsigned: as read,
-                            // and a 4-byte one beyond 32 bits is next()'s to report.
-                            v[k] = m_options.unsignedBinaryIntegers
-                                       ? std::int64_t{raw}
-                                       : std::int64_t{static_cast<std::int32_t>(raw << extend) >> extend};
-                            fits &= v[k] <= std::int64_t{0x7FFFFFFF};
+                            v[k] = binaryOperand(__builtin_bswap32(raw) >> drop, width, m_options.unsignedBinaryIntegers);
+                            fits &= v[k] <= INT32_MAX;   // an unsigned one beyond 32 bits is next()'s to report
                         }
                         if (fits) {
                             for (unsigned k = 0; k < 8; ++k) {
@@ -979,14 +982,8 @@ Lexer::NumberRun Lexer::runNumbers(FloatBuffer& floats, IntBuffer& ints, bool in
                     run.binaryReal = true;
                 } else if (code >= 0200 && code <= 0217) {
                     const unsigned width = (code & 3u) + 1, fraction = (code - 0200) >> 2;
-                    const std::uint64_t raw = word >> (8 * (4 - width));
-                    std::int64_t v = static_cast<std::int64_t>(raw);
-                    if (raw & (std::uint64_t{1} << (8 * width - 1))) {
-                        // Negative when signed; the unsigned reading of a 4-byte integer may
-                        // not fit 32 bits, which next() reports.
-                        if (!m_options.unsignedBinaryIntegers) v -= std::int64_t{1} << (8 * width);
-                        else if (fraction == 0 && width == 4) break;
-                    }
+                    const std::int64_t v = binaryOperand(word >> (8 * (4 - width)), width, m_options.unsignedBinaryIntegers);
+                    if (fraction == 0 && v > INT32_MAX) break;   // unsigned beyond 32 bits: next() reports it
                     b += 1 + width;
                     if (fraction == 0) {
                         *fout++ = static_cast<float>(v);
@@ -1270,17 +1267,12 @@ Lexer::Scan Lexer::scanBinary(const char* p, const char* end, Token& t) {
         return Scan::Done;
     };
     auto need = [&](std::uint64_t n) { return n <= avail; };
-    auto signedValue = [&](const char* b, unsigned n) -> std::int64_t {
-        std::uint64_t v = readBE(b, n);
-        if (!m_options.unsignedBinaryIntegers && (v & (std::uint64_t{1} << (8 * n - 1))))
-            return static_cast<std::int64_t>(v) - (std::int64_t{1} << (8 * n));
-        return static_cast<std::int64_t>(v);
-    };
     if (code <= 0217) {
         const unsigned rel = code - 0200;
         const unsigned w = rel & 3u, d = rel >> 2;
         if (!need(w + 2)) return truncated();
-        std::int64_t v = signedValue(p + 1, w + 1);
+        const std::int64_t v =
+            binaryOperand(static_cast<std::uint32_t>(readBE(p + 1, w + 1)), w + 1, m_options.unsignedBinaryIntegers);
         t.end = m_pos + w + 2;
         if (d == 0) {
             t.kind = TokenKind::Integer;
