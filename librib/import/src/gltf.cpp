@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <set>
 #include <span>
 #include <string>
@@ -28,6 +29,7 @@
 
 #include "common.hpp"
 #include "json_locator.hpp"
+#include "rib/checked.hpp"
 
 namespace rib::import {
 
@@ -540,7 +542,23 @@ bool GltfImporter::accessorView(int index, const Path& where, View& v) {
     v.ctype = a.componentType;
     v.normalized = a.normalized;
     v.base = nullptr;
-    if (a.bufferView < 0) return true;   // all zeros (sparse values may follow)
+    const std::size_t elem = static_cast<std::size_t>(csize) * static_cast<std::size_t>(comps);
+    if (a.bufferView < 0) {
+        // All zeros (sparse values may follow). Nothing in the file backs its size, so it may
+        // not claim more bytes than the file's buffers hold: that is what its elements are
+        // read alongside of (the positions a sparse morph target displaces).
+        std::uint64_t bufferBytes = 0;
+        for (const auto& b : m.buffers) bufferBytes += b.data.size();
+        const auto bytes = checkedMul(a.count, elem);
+        if (!bytes || *bytes > bufferBytes) {
+            report(DiagCode::GltfAccessorBounds, ap,
+                   "accessor " + std::to_string(index) + " has no bufferView and " + std::to_string(a.count) +
+                       " elements of " + std::to_string(elem) + " bytes, more than the " +
+                       std::to_string(bufferBytes) + " bytes of the file's buffers");
+            return false;
+        }
+        return true;
+    }
     if (static_cast<std::size_t>(a.bufferView) >= m.bufferViews.size()) {
         report(DiagCode::GltfBadReference, {"accessors", index, "bufferView"},
                "accessor " + std::to_string(index) + " refers to bufferView " + std::to_string(a.bufferView) +
@@ -554,22 +572,24 @@ bool GltfImporter::accessorView(int index, const Path& where, View& v) {
         return false;
     }
     const auto& buf = m.buffers[static_cast<std::size_t>(bv.buffer)];
-    if (bv.byteOffset + bv.byteLength > buf.data.size()) {
+    if (const auto viewEnd = checkedAdd(bv.byteOffset, bv.byteLength); !viewEnd || *viewEnd > buf.data.size()) {
         report(DiagCode::GltfAccessorBounds, {"bufferViews", a.bufferView},
-               "bufferView " + std::to_string(a.bufferView) + " spans bytes " + std::to_string(bv.byteOffset) + ".." +
-                   std::to_string(bv.byteOffset + bv.byteLength) + " of a buffer of " +
-                   std::to_string(buf.data.size()) + " bytes");
+               "bufferView " + std::to_string(a.bufferView) + " spans bytes " + std::to_string(bv.byteOffset) + " + " +
+                   std::to_string(bv.byteLength) + " of a buffer of " + std::to_string(buf.data.size()) + " bytes");
         return false;
     }
     int stride = a.ByteStride(bv);
-    if (stride <= 0) {
+    if (stride <= 0 || bv.byteStride > 252) {   // glTF 2.0 bounds byteStride by 252; tinygltf casts it to int
         report(DiagCode::GltfInvalidValue, {"bufferViews", a.bufferView, "byteStride"},
                "bufferView " + std::to_string(a.bufferView) + " has an invalid byteStride for accessor " +
                    std::to_string(index));
         return false;
     }
-    std::size_t elem = static_cast<std::size_t>(csize) * static_cast<std::size_t>(comps);
-    if (a.count > 0 && a.byteOffset + static_cast<std::size_t>(stride) * (a.count - 1) + elem > bv.byteLength) {
+    // The end of the last element, byteOffset + stride * (count - 1) + elem: checked, as a
+    // count of 2^62 or an offset near 2^64 wraps it into the view.
+    const auto accessorEnd = a.count == 0 ? std::optional<std::uint64_t>(a.byteOffset)
+                                          : checkedAdd(checkedAdd(checkedMul(a.count - 1, stride), a.byteOffset), elem);
+    if (!accessorEnd || *accessorEnd > bv.byteLength) {
         report(DiagCode::GltfAccessorBounds, ap,
                "accessor " + std::to_string(index) + " (" + std::to_string(a.count) + " elements, stride " +
                    std::to_string(stride) + ") reads past the end of bufferView " + std::to_string(a.bufferView) +
@@ -616,9 +636,11 @@ bool GltfImporter::readAccessor(int index, const Path& where, std::vector<T>& ou
             return nullptr;
         }
         const auto& bv = m.bufferViews[static_cast<std::size_t>(bvIndex)];
-        if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size() ||
-            bv.byteOffset + bv.byteLength > m.buffers[static_cast<std::size_t>(bv.buffer)].data.size() ||
-            offset + need > bv.byteLength) {
+        const auto viewEnd = checkedAdd(bv.byteOffset, bv.byteLength);
+        const auto readEnd = checkedAdd(offset, need);
+        if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size() || !viewEnd ||
+            *viewEnd > m.buffers[static_cast<std::size_t>(bv.buffer)].data.size() || !readEnd ||
+            *readEnd > bv.byteLength) {
             report(DiagCode::GltfAccessorBounds, sp, std::string("sparse ") + what + " of accessor " +
                                                          std::to_string(index) + " read outside their buffer");
             return nullptr;
@@ -632,10 +654,17 @@ bool GltfImporter::readAccessor(int index, const Path& where, std::vector<T>& ou
         return false;
     }
     std::size_t elem = static_cast<std::size_t>(csize) * static_cast<std::size_t>(v.comps);
-    const unsigned char* ib = viewBytes(a.sparse.indices.bufferView, static_cast<std::size_t>(a.sparse.indices.byteOffset),
-                                        n * static_cast<std::size_t>(isize), "indices");
-    const unsigned char* vb = viewBytes(a.sparse.values.bufferView, static_cast<std::size_t>(a.sparse.values.byteOffset),
-                                        n * elem, "values");
+    // tinygltf keeps the sparse byte offsets as int: a negative one is outside the view.
+    const auto indexBytes = checkedMul(n, isize), valueBytes = checkedMul(n, elem);
+    const auto indexOffset = checkedCast<std::uint64_t>(a.sparse.indices.byteOffset);
+    const auto valueOffset = checkedCast<std::uint64_t>(a.sparse.values.byteOffset);
+    if (!indexBytes || !valueBytes || !indexOffset || !valueOffset) {
+        report(DiagCode::GltfAccessorBounds, sp, "sparse indices or values of accessor " + std::to_string(index) +
+                                                     " have a negative offset or an overflowing size");
+        return false;
+    }
+    const unsigned char* ib = viewBytes(a.sparse.indices.bufferView, *indexOffset, *indexBytes, "indices");
+    const unsigned char* vb = viewBytes(a.sparse.values.bufferView, *valueOffset, *valueBytes, "values");
     if (!ib || !vb) return false;
     for (std::size_t k = 0; k < n; ++k) {
         auto target = static_cast<std::size_t>(normalizedComponent(ib + k * static_cast<std::size_t>(isize),
@@ -1324,6 +1353,43 @@ bool importGltf(const std::filesystem::path& path, RequestHandler& out, SourceMa
     return importGltf(*id, path.parent_path(), out, sources, diags, options);
 }
 
+namespace {
+
+std::uint32_t littleEndian32(std::string_view data, std::uint64_t at) {
+    const auto* b = reinterpret_cast<const unsigned char*>(data.data() + at);
+    return static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
+           static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24;
+}
+
+// The GLB header and chunk headers (glTF 2.0 §4.4), checked before tinygltf sees them: its
+// loader checks the BIN chunk's length without its 8-byte header and would read past the
+// end. Every sum is of 32-bit fields in 64 bits, so none wraps.
+std::optional<std::pair<SourceRange, std::string>> glbHeaderError(FileId file, std::string_view data) {
+    auto at = [&](std::uint64_t offset, std::string message) {
+        return std::optional(std::pair(SourceRange{file, 0, 0, offset, offset + 4}, std::move(message)));
+    };
+    if (data.size() < 20) return at(0, "GLB file of " + std::to_string(data.size()) + " bytes: the header and JSON chunk header need 20");
+    const std::uint64_t length = littleEndian32(data, 8), jsonLength = littleEndian32(data, 12);
+    if (length > data.size())
+        return at(8, "GLB header declares " + std::to_string(length) + " bytes, the file has " + std::to_string(data.size()));
+    const std::uint64_t jsonEnd = 20 + jsonLength;
+    if (jsonEnd > length)
+        return at(12, "GLB JSON chunk of " + std::to_string(jsonLength) + " bytes ends at byte " + std::to_string(jsonEnd) +
+                          ", past the declared length " + std::to_string(length));
+    if (jsonEnd == length) return std::nullopt;   // no BIN chunk
+    if (jsonEnd + 8 > length)
+        return at(jsonEnd, "GLB chunk header at byte " + std::to_string(jsonEnd) + " is cut off by the declared length " +
+                               std::to_string(length));
+    const std::uint64_t binLength = littleEndian32(data, jsonEnd);
+    if (jsonEnd + 8 + binLength > length)
+        return at(jsonEnd, "GLB chunk of " + std::to_string(binLength) + " bytes at byte " + std::to_string(jsonEnd) +
+                               " ends at byte " + std::to_string(jsonEnd + 8 + binLength) + ", past the declared length " +
+                               std::to_string(length));
+    return std::nullopt;
+}
+
+}  // namespace
+
 bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandler& out,
                 SourceManager& sources, DiagnosticEngine& diags, const GltfOptions& options) {
     auto id = std::optional<FileId>(file);
@@ -1344,6 +1410,10 @@ bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandle
             std::memcpy(&len, data.data() + 12, 4);
             if (static_cast<std::uint64_t>(len) + 20 <= data.size()) json = data.substr(20, len);
             base = 20;
+        }
+        if (auto bad = glbHeaderError(*id, data)) {
+            diags.report(DiagCode::GltfLoadFailed, bad->first, bad->second);
+            return false;
         }
     }
     JsonLocator loc(*id, json, base, glb);

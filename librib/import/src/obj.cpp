@@ -18,6 +18,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -453,7 +454,9 @@ void ObjImporter::parseObj(std::string_view text, FileId file) {
                         // Negative indices count back from the last element defined so far;
                         // positive ones must refer to elements already defined.
                         long long resolved = idx < 0 ? static_cast<long long>(counts[part]) + idx : idx - 1;
-                        bool inRange = number && idx != 0 && resolved >= 0 && resolved < static_cast<long long>(counts[part]);
+                        // (and representable as a RIB integer, which a 2^31st element is not)
+                        bool inRange = number && idx != 0 && resolved >= 0 && resolved < static_cast<long long>(counts[part]) &&
+                                       resolved <= std::numeric_limits<std::int32_t>::max();
                         if (!inRange) {
                             std::string msg = !number ? "'" + std::string(s) + "' is not a valid vertex reference"
                                               : idx == 0 ? std::string(what[part]) + " index 0 is invalid (OBJ indices start at 1)"
