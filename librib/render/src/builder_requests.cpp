@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "builder.hpp"
+#include "rib/model/state.hpp"
 
 namespace rib::render::detail {
 namespace {
@@ -144,9 +145,9 @@ void Impl::request(const Call& c) {
     case RequestId::SolidEnd: return;
     case RequestId::ObjectBegin:
     case RequestId::ArchiveBegin: {
-        const std::string key = c.id == RequestId::ObjectBegin && !c.args.empty() && !c.args[0].ints.empty()
-                                    ? "#" + std::to_string(c.args[0].ints[0])
-                                    : std::string(argString(c, 0));
+        // Objects by handle key (the model's, as the validator keys them); inline archives by name.
+        const std::string key = c.id == RequestId::ObjectBegin ? (c.args.empty() ? std::string() : handleKey(c.args[0]))
+                                                               : std::string(argString(c, 0));
         auto& body = c.id == RequestId::ObjectBegin ? objects[key] : inlineArchives[key];
         body.clear();
         recording = &body;
@@ -158,9 +159,7 @@ void Impl::request(const Call& c) {
     case RequestId::ArchiveEnd: return;
     case RequestId::ObjectInstance: {
         if (c.args.empty()) return;
-        const Value& h = c.args[0];
-        const std::string key = !h.ints.empty() ? "#" + std::to_string(h.ints[0])
-                                                : (!h.strings.empty() ? std::string(h.strings[0]) : std::string());
+        const std::string key = handleKey(c.args[0]);
         auto it = objects.find(key);
         if (it == objects.end()) {
             diags.report(DiagCode::RenderUnknownObject, c.range, "ObjectInstance: no object with handle " + key);

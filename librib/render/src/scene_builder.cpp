@@ -10,6 +10,7 @@
 
 #include "builder.hpp"
 #include "rib/geom/triangulate.hpp"
+#include "rib/model/state.hpp"
 
 namespace rib::render {
 
@@ -774,15 +775,6 @@ std::string lower(std::string_view s) {
     std::string r(s);
     for (char& ch : r) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     return r;
-}
-
-std::string handleKey(const Value& v) {
-    // Appended rather than "#" + string: GCC 12 at -O3 warns falsely (-Wrestrict) on the latter.
-    std::string key = "#";
-    if (!v.ints.empty()) return key += std::to_string(v.ints[0]);
-    if (!v.floats.empty()) return key += std::to_string(static_cast<long long>(v.floats[0]));
-    if (!v.strings.empty()) return std::string(v.strings[0]);
-    return {};
 }
 
 }  // namespace
