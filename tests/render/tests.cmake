@@ -26,3 +26,22 @@ if(TARGET ribrender AND TARGET render_tests)
            COMMAND sh -c "rm -f \"$2\"; printf 'WorldBegin\\nProcedural \"RunProgram\" [\"touch %s\" \"\"] [-1 1 -1 1 -1 1]\\nWorldEnd\\n' \"$2\" | \"$0\" -q -o \"$2.png\" -; test ! -e \"$2\""
                    ${_rr} unused ${CMAKE_CURRENT_BINARY_DIR}/ribrender_runprogram_marker)
 endif()
+if(TARGET ribrender AND TARGET render_tests)
+  # Budgets through the tool: exit code 1 and no image when refused; the limit itself renders.
+  add_test(NAME "ribrender: Format 200000 200000 is refused by the pixel budget, exit code 1 and no image"
+           COMMAND sh -c "rm -f \"$2\"; \"$0\" -q -o \"$2\" \"$1\"; test $? -eq 1 && test ! -e \"$2\""
+                   ${_rr} ${PROJECT_SOURCE_DIR}/corpus/hostile/render-format-200000.rib
+                   ${CMAKE_CURRENT_BINARY_DIR}/ribrender_pixel_budget.png)
+  add_test(NAME "ribrender: --max-pixels equal to the image renders it"
+           COMMAND sh -c "rm -f \"$1\"; printf 'Format 10 10 1\\nWorldBegin\\nWorldEnd\\n' | \"$0\" -q --max-pixels 100 -o \"$1\" -; test $? -eq 0 && test -s \"$1\""
+                   ${_rr} ${CMAKE_CURRENT_BINARY_DIR}/ribrender_pixel_limit.png)
+  add_test(NAME "ribrender: --max-pixels one below the image refuses it"
+           COMMAND sh -c "rm -f \"$1\"; printf 'Format 10 10 1\\nWorldBegin\\nWorldEnd\\n' | \"$0\" -q --max-pixels 99 -o \"$1\" - 2>\"$1.log\"; test $? -eq 1 && test ! -e \"$1\" && grep -q 'render-pixel-budget' \"$1.log\""
+                   ${_rr} ${CMAKE_CURRENT_BINARY_DIR}/ribrender_pixel_over.png)
+  add_test(NAME "ribrender: --max-samples one below PixelSamples refuses the frame"
+           COMMAND sh -c "printf 'Format 4 4 1\\nPixelSamples 3 3\\nWorldBegin\\nWorldEnd\\n' | \"$0\" -q --max-samples 8 -o \"$1\" - 2>\"$1.log\"; test $? -eq 1 && grep -q 'render-sample-budget' \"$1.log\""
+                   ${_rr} ${CMAKE_CURRENT_BINARY_DIR}/ribrender_samples_over.png)
+  add_test(NAME "ribrender: --max-primitive-triangles below a polygon skips it with exit code 1"
+           COMMAND sh -c "printf 'Format 4 4 1\\nWorldBegin\\nPolygon \"P\" [0 0 1 1 0 1 1 1 1 0 1 1]\\nWorldEnd\\n' | \"$0\" -q --max-primitive-triangles 1 -o \"$1\" - 2>\"$1.log\"; test $? -eq 1 && grep -q 'render-primitive-budget' \"$1.log\""
+                   ${_rr} ${CMAKE_CURRENT_BINARY_DIR}/ribrender_triangles_over.png)
+endif()

@@ -113,6 +113,10 @@ int main(int argc, char** argv) {
     bool allowRunProgram = false, quiet = false;
     std::vector<std::string> includes;
     std::uint64_t seed = 1;
+    std::uint64_t maxPixels = render::kDefaultMaxPixels;
+    std::uint64_t maxPrimitiveTriangles = render::kDefaultMaxPrimitiveTriangles;
+    std::uint64_t maxFrameTriangles = render::kDefaultMaxFrameTriangles;
+    int maxSamples = render::kDefaultMaxSamples;
     app.add_option("file", input, "RIB file to render ('-' for standard input)")->required();
     app.add_option("-o,--output", output,
                    "write the image here instead of the Display (format by extension: .png, .tif, .exr); with several "
@@ -127,6 +131,19 @@ int main(int argc, char** argv) {
     app.add_option("-I,--archive-path", includes, "extra directory searched for archives and textures");
     app.add_flag("--allow-run-program", allowRunProgram, "execute RunProgram procedurals (never done otherwise)");
     app.add_flag("-q,--quiet", quiet, "no progress bar and no timing line");
+    app.add_option("--max-pixels", maxPixels, "budget: pixels of a rendered image (the crop region)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-samples", maxSamples, "budget: samples per pixel (x samples times y samples)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-primitive-triangles", maxPrimitiveTriangles,
+                   "budget: triangles one primitive is tessellated into (a quadric or a point counts as one)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-frame-triangles", maxFrameTriangles, "budget: triangles of all the primitives of a frame")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -147,7 +164,9 @@ int main(int argc, char** argv) {
         OpenError err;
         file = sources.open(input, &err);
         if (!file) {
-            std::cerr << "ribrender: " << err.message << "\n";
+            // Through the engine, so the name (any bytes) is printed escaped like every finding.
+            diags.report(DiagCode::FileNotFound, SourceRange{},
+                         err.message.empty() ? "cannot open '" + input + "'" : err.message);
             return tools::toInt(tools::ExitCode::UsageOrIo);
         }
     }
@@ -163,6 +182,8 @@ int main(int argc, char** argv) {
     build.tessellationTolerance = tolerance;
     build.onlyFrame = frame;
     build.allowRunProgram = allowRunProgram;
+    build.maxPrimitiveTriangles = maxPrimitiveTriangles;
+    build.maxFrameTriangles = maxFrameTriangles;
     build.loadArchive = [&](std::string_view name, const SourceRange& from, RequestHandler& into) {
         const std::filesystem::path including = from.valid() ? sources.path(from.file) : std::filesystem::path{};
         auto path = search.resolve(name, including.empty() ? inputDir / "x" : including);
@@ -215,6 +236,8 @@ int main(int argc, char** argv) {
     ropts.samples = samples;
     ropts.threads = threads;
     ropts.seed = seed;
+    ropts.maxPixels = maxPixels;
+    ropts.maxSamples = maxSamples;
     if (crop.size() == 4) ropts.crop = std::array<float, 4>{crop[0], crop[1], crop[2], crop[3]};
     const bool progress = !quiet && isatty(2) != 0;
     if (progress)
@@ -225,13 +248,17 @@ int main(int argc, char** argv) {
             if (done == total) std::fputc('\n', stderr);
         };
 
-    int frames = 0;
+    int frames = 0, refused = 0;
     std::size_t primitives = 0;
     bool ioError = false;
     double renderTime = 0;
     std::string lastSize;
     int lastSpp = 0;
     builder.setSceneCallback([&](render::Scene&& scene) {
+        if (!render::checkFrameBudgets(scene, ropts, diags)) {
+            ++refused;   // reported; no image
+            return;
+        }
         const auto t0 = Clock::now();
         render::Image img = render::render(scene, ropts);
         renderTime += seconds(Clock::now() - t0);
@@ -285,9 +312,10 @@ int main(int argc, char** argv) {
     parse(sources, *file, filter, diags);
     builder.finish();
     const double total = seconds(Clock::now() - start);
-    if (frames == 0)
-        std::cerr << "ribrender: warning: " << (input == "-" ? std::string("<stdin>") : input)
-                  << " has no world block and no geometry: nothing was rendered\n";
+    if (frames == 0 && refused == 0)
+        diags.report(DiagCode::RenderNothingRendered, SourceRange{},
+                     (input == "-" ? std::string("<stdin>") : input) +
+                         " has no world block and no geometry: nothing was rendered");
     (void)parseStart;
     if (!quiet)
         std::fprintf(stderr,

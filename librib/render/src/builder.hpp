@@ -71,6 +71,7 @@ struct Impl {
     double sceneShadingRate = 1;
     bool firstPrimitive = true;
     bool warnedNearSingular = false;
+    std::uint64_t frameTriangles = 0;   ///< admitted against BuildOptions::maxFrameTriangles
 
     // Retained geometry and inline archives.
     std::map<std::string, std::vector<std::unique_ptr<StoredCall>>> objects;
@@ -125,6 +126,11 @@ struct Impl {
                   std::span<const std::int32_t> verts, bool general);
     static bool convexLoop(const std::vector<geom::Point3>& p);
     void badCounts(const Call& c, const std::string& why);
+    /// The tessellation budgets, before `triangles` are allocated for the primitive: false
+    /// (reported, counted as skipped) when it is over the per-primitive or the frame budget.
+    bool admitTriangles(const Call& c, std::uint64_t triangles);
+    /// admitTriangles' per-primitive test alone, for choosing a subdivision depth.
+    bool fitsPrimitiveBudget(std::uint64_t triangles) const;
     void addMesh(Mesh&& m);
     void emitGrid(const Call& c, const Grid& g, const CornerColor& Cs, const CornerColor& Os,
                   const std::array<double, 8>& st, bool isQuadric);

@@ -187,8 +187,10 @@ void Impl::request(const Call& c) {
 
     // --- options
     case RequestId::Format:
-        cam.xres = std::clamp(argInt(c, 0, 640), 1, 1 << 16);
-        cam.yres = std::clamp(argInt(c, 1, 480), 1, 1 << 16);
+        // No upper bound here: the pixel budget refuses a frame too big to render.
+        cam.xres = std::max(argInt(c, 0, 640), 1);
+        cam.yres = std::max(argInt(c, 1, 480), 1);
+        cam.formatRange = c.range;
         if (float pa = argFloat(c, 2, 1); pa > 0 && std::isfinite(pa)) cam.pixelAspect = pa;
         return;
     case RequestId::FrameAspectRatio:
@@ -242,6 +244,7 @@ void Impl::request(const Call& c) {
         const float x = argFloat(c, 0, 2), y = argFloat(c, 1, 2);
         cam.xsamples = std::isfinite(x) ? std::clamp(x, 1.0f, 64.0f) : 2;
         cam.ysamples = std::isfinite(y) ? std::clamp(y, 1.0f, 64.0f) : 2;
+        cam.pixelSamplesRange = c.range;
         return;
     }
     case RequestId::PixelFilter: {

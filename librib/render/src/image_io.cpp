@@ -263,6 +263,21 @@ Vec3 Texture::lookup(double s, double t) const {
            (texel(x0, y0 + 1) * (1 - fx) + texel(x0 + 1, y0 + 1) * fx) * fy;
 }
 
+namespace {
+
+// A texture is read into 16 bytes a texel at most (decoded pixels and the float copy): 8192 x
+// 8192 texels is 1 GiB. A file header claiming more is refused before anything is allocated.
+constexpr std::uint64_t kMaxTextureTexels = std::uint64_t{1} << 26;
+
+bool textureSizeFits(std::uint64_t width, std::uint64_t height, std::string& why) {
+    if (width > 0 && height > 0 && width * height <= kMaxTextureTexels) return true;   // both < 2^32
+    why = std::to_string(width) + " x " + std::to_string(height) + " texels (at most " +
+          std::to_string(kMaxTextureTexels) + " are read)";
+    return false;
+}
+
+}  // namespace
+
 bool loadTexture(const std::filesystem::path& path, Texture& out, std::string& why) {
     std::ifstream probe(path, std::ios::binary);
     char magic[8] = {};
@@ -277,6 +292,10 @@ bool loadTexture(const std::filesystem::path& path, Texture& out, std::string& w
         image.version = PNG_IMAGE_VERSION;
         if (!png_image_begin_read_from_file(&image, path.c_str())) {
             why = "not a readable PNG";
+            return false;
+        }
+        if (!textureSizeFits(image.width, image.height, why)) {
+            png_image_free(&image);
             return false;
         }
         image.format = PNG_FORMAT_RGB;
@@ -301,9 +320,8 @@ bool loadTexture(const std::filesystem::path& path, Texture& out, std::string& w
     std::uint32_t w = 0, h = 0;
     TIFFGetField(t, TIFFTAG_IMAGEWIDTH, &w);
     TIFFGetField(t, TIFFTAG_IMAGELENGTH, &h);
-    if (w == 0 || h == 0 || static_cast<std::uint64_t>(w) * h > (1u << 28)) {
+    if (!textureSizeFits(w, h, why)) {
         TIFFClose(t);
-        why = "bad size";
         return false;
     }
     std::vector<std::uint32_t> raster(static_cast<std::size_t>(w) * h);

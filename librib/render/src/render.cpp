@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <thread>
@@ -238,17 +239,56 @@ std::uint64_t pixelSeed(std::uint64_t seed, int x, int y) {
 
 }  // namespace
 
+FrameCost frameCost(const Scene& scene, const RenderOptions& options) {
+    const Camera& cam = scene.camera;
+    const auto px = cam.cropPixels(options.crop ? *options.crop : cam.crop);
+    FrameCost cost;
+    cost.width = static_cast<std::uint64_t>(std::max(0, px[1] - px[0]));
+    cost.height = static_cast<std::uint64_t>(std::max(0, px[3] - px[2]));
+    cost.xsamples = options.samples > 0 ? std::min(options.samples, 64)
+                                        : std::clamp(static_cast<int>(std::ceil(cam.xsamples)), 1, 64);
+    cost.ysamples = options.samples > 0 ? std::min(options.samples, 64)
+                                        : std::clamp(static_cast<int>(std::ceil(cam.ysamples)), 1, 64);
+    return cost;
+}
+
+bool checkFrameBudgets(const Scene& scene, const RenderOptions& options, DiagnosticEngine& diags) {
+    const FrameCost cost = frameCost(scene, options);
+    bool ok = true;
+    if (cost.pixels() > options.maxPixels) {
+        diags.report(DiagCode::RenderPixelBudget, scene.camera.formatRange,
+                     "the image is " + std::to_string(cost.width) + " x " + std::to_string(cost.height) + " = " +
+                         std::to_string(cost.pixels()) + " pixels, over the pixel budget of " +
+                         std::to_string(options.maxPixels) + " (raise it with ribrender --max-pixels); frame " +
+                         std::to_string(scene.index) + " is not rendered");
+        ok = false;
+    }
+    if (cost.samples() > options.maxSamples) {
+        const bool fromOption = options.samples > 0;
+        diags.report(DiagCode::RenderSampleBudget, fromOption ? SourceRange{} : scene.camera.pixelSamplesRange,
+                     std::to_string(cost.xsamples) + " x " + std::to_string(cost.ysamples) + " = " +
+                         std::to_string(cost.samples()) + " samples per pixel" +
+                         (fromOption ? " (--samples)" : "") + ", over the sample budget of " +
+                         std::to_string(options.maxSamples) + " (raise it with ribrender --max-samples); frame " +
+                         std::to_string(scene.index) + " is not rendered");
+        ok = false;
+    }
+    return ok;
+}
+
 Image render(const Scene& scene, const RenderOptions& options) {
     const Camera& cam = scene.camera;
     Image img;
+    const FrameCost cost = frameCost(scene, options);
+    if (cost.pixels() > options.maxPixels || cost.samples() > options.maxSamples) return img;   // over a budget
     img.xres = std::max(1, cam.xres);
     img.yres = std::max(1, cam.yres);
     const auto px = cam.cropPixels(options.crop ? *options.crop : cam.crop);
     img.x0 = px[0];
     img.y0 = px[2];
-    img.width = std::max(0, px[1] - px[0]);
-    img.height = std::max(0, px[3] - px[2]);
-    const std::size_t npix = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+    img.width = static_cast<int>(cost.width);
+    img.height = static_cast<int>(cost.height);
+    const std::size_t npix = static_cast<std::size_t>(cost.pixels());
     img.rgba.assign(npix * 4, 0.0f);
     img.depth.assign(npix, static_cast<float>(std::min(cam.farClip, 3.0e38)));
     if (npix == 0) return img;
@@ -262,11 +302,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
     rc.nearClip = cam.nearClip;
     rc.farClip = cam.farClip;
 
-    const int nx = options.samples > 0 ? std::min(options.samples, 64)
-                                       : std::clamp(static_cast<int>(std::ceil(cam.xsamples)), 1, 64);
-    const int ny = options.samples > 0 ? std::min(options.samples, 64)
-                                       : std::clamp(static_cast<int>(std::ceil(cam.ysamples)), 1, 64);
-    const int spp = nx * ny;
+    const int nx = cost.xsamples, ny = cost.ysamples, spp = cost.samples();
     FilterSpec filter = cam.filter;
     filter.xwidth = std::clamp(filter.xwidth, 1e-3f, 16.0f);
     filter.ywidth = std::clamp(filter.ywidth, 1e-3f, 16.0f);
@@ -275,8 +311,11 @@ Image render(const Scene& scene, const RenderOptions& options) {
     const SceneData empty{};
     const SceneData& sd = scene.data ? *scene.data : empty;
 
-    const int tilesX = (img.width + kTile - 1) / kTile, tilesY = (img.height + kTile - 1) / kTile;
-    const int ntiles = tilesX * tilesY;
+    // In 64 bits: a width near 2^31 (a raised budget) must not wrap the tile count.
+    const std::int64_t tilesX64 = (std::int64_t{img.width} + kTile - 1) / kTile;
+    const std::int64_t tilesY64 = (std::int64_t{img.height} + kTile - 1) / kTile;
+    if (tilesX64 * tilesY64 > std::numeric_limits<int>::max()) return Image{};
+    const int tilesX = static_cast<int>(tilesX64), ntiles = static_cast<int>(tilesX64 * tilesY64);
     // Tiles are handed out dynamically; the two counters sit on separate cache lines.
     alignas(64) std::atomic<int> nextTile{0};
     alignas(64) std::atomic<int> doneTiles{0};

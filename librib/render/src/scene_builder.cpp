@@ -16,6 +16,11 @@ namespace rib::render {
 
 using namespace detail;
 
+namespace {
+/// A quadric under a projective CTM is tessellated into this many segments in u and in v.
+constexpr int kQuadricMeshSegments = 64;
+}  // namespace
+
 // ---- Camera ---------------------------------------------------------------------------
 
 float Camera::effectiveFrameAspect() const {
@@ -199,6 +204,7 @@ void Impl::beginWorld() {
     materialCacheValid = false;
     sceneShadingRate = attr.shadingRate;
     firstPrimitive = true;
+    frameTriangles = 0;
     // Lights given before WorldBegin, in the space current when they were given.
     const Mat4 saved = ctm;
     for (auto& [call, at] : pendingLights) {
@@ -406,6 +412,7 @@ void Impl::quadric(const Call& c, QuadricKind kind) {
     if (auto st = primvar(c, "st", 2, counts); st && st->storage != StorageClass::Constant &&
                                                  st->storage != StorageClass::Uniform)
         for (std::size_t k = 0; k < 8; ++k) q.st[k] = st->values[k];
+    if (!admitTriangles(c, ctm.isAffine() ? 1 : 2 * kQuadricMeshSegments * kQuadricMeshSegments)) return;
     q.material = currentMaterial();
     q.twoSided = attr.sides != 1;
     if (!ctm.isAffine()) {
@@ -438,7 +445,7 @@ void Impl::quadric(const Call& c, QuadricKind kind) {
 }
 
 void Impl::quadricAsMesh(const Call& c, const Quadric& q) {
-    const int n = 64;
+    const int n = kQuadricMeshSegments;
     Grid g;
     g.nu = n + 1, g.nv = n + 1;
     for (int j = 0; j <= n; ++j)
@@ -483,6 +490,15 @@ void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::sp
     if (sumVerts != verts.size()) return badCounts(c, "nvertices does not sum to the number of indices");
     for (auto v : verts)
         if (v < 0 || static_cast<std::size_t>(v) >= nvertex) return badCounts(c, "vertex index out of range");
+    // A face of V vertices in L loops triangulates into at most V + 2 L - 4 triangles.
+    std::uint64_t triangles = 0;
+    for (std::size_t f = 0, loop = 0; f < nloops.size(); ++f) {
+        std::uint64_t v = 0;
+        for (std::int32_t l = 0; l < nloops[f]; ++l, ++loop) v += static_cast<std::uint64_t>(nverts[loop]);
+        const std::uint64_t bound = v + 2 * static_cast<std::uint64_t>(nloops[f]);
+        if (bound > 4) triangles += bound - 4;
+    }
+    if (!admitTriangles(c, triangles)) return;
 
     ClassCounts counts{nloops.size(), nvertex, nvertex, verts.size()};
     auto Cs = primvar(c, "Cs", 3, counts);
@@ -620,8 +636,37 @@ bool Impl::convexLoop(const std::vector<geom::Point3>& p) {
 }
 
 void Impl::badCounts(const Call& c, const std::string& why) {
-    diags.report(DiagCode::RenderDegeneratePrimitive, c.range, std::string(c.name()) + ": " + why + "; skipped");
+    diags.report(DiagCode::RenderBadCounts, c.range, std::string(c.name()) + ": " + why + "; skipped");
     ++stats.skipped;
+}
+
+bool Impl::fitsPrimitiveBudget(std::uint64_t triangles) const { return triangles <= opt.maxPrimitiveTriangles; }
+
+bool Impl::admitTriangles(const Call& c, std::uint64_t triangles) {
+    // One error per budget (at the first primitive over it); the others are counted in the
+    // stand-in summary, so a file of a million such primitives does not print a million lines.
+    const std::string name(c.name());
+    if (!fitsPrimitiveBudget(triangles)) {
+        ++stats.skipped;
+        note("over the per-primitive triangle budget", c.range, DiagCode::RenderPrimitiveBudget,
+             name + " would be tessellated into " + std::to_string(triangles) +
+                 " triangles, over the per-primitive budget of " + std::to_string(opt.maxPrimitiveTriangles) +
+                 " (raise it with ribrender --max-primitive-triangles); skipped",
+             "");
+        return false;
+    }
+    if (triangles > opt.maxFrameTriangles || frameTriangles > opt.maxFrameTriangles - triangles) {
+        ++stats.skipped;
+        note("over the frame triangle budget", c.range, DiagCode::RenderFrameBudget,
+             name + " would bring the frame to " + std::to_string(frameTriangles) + " + " +
+                 std::to_string(triangles) + " triangles, over the frame budget of " +
+                 std::to_string(opt.maxFrameTriangles) +
+                 " (raise it with ribrender --max-frame-triangles); this and later primitives over it are skipped",
+             "");
+        return false;
+    }
+    frameTriangles += triangles;
+    return true;
 }
 
 void Impl::addMesh(Mesh&& m) {

@@ -264,10 +264,15 @@ void Impl::subdivisionMesh(const Call& c) {
     // Control edges end up about 32 tolerances (8 pixels at the default) long: the refined
     // polyhedron is then within the tolerance of the limit surface for smooth regions.
     while (levels < 5 && longest / std::exp2(levels) > 32 * tolerance()) ++levels;
-    for (int l = 0; l < levels; ++l) {
-        if (m.idx.size() * 4 > (std::size_t{1} << 22)) break;   // at most ~1M quads per mesh
-        m = subdivideOnce(m, interpolateBoundary);
-    }
+    // Level 1 turns each n-gon into n quads, each later level every quad into 4: 2 triangles
+    // per quad. Refined only as deep as the per-primitive budget allows; over it even at
+    // level 1, the mesh is skipped.
+    auto trianglesAt = [&](int level) {
+        return 2 * static_cast<std::uint64_t>(verts.size()) << (2 * (level - 1));
+    };
+    while (levels > 1 && !fitsPrimitiveBudget(trianglesAt(levels))) --levels;
+    if (!admitTriangles(c, trianglesAt(levels))) return;
+    for (int l = 0; l < levels; ++l) m = subdivideOnce(m, interpolateBoundary);
     Mesh out;
     out.material = currentMaterial();
     out.twoSided = attr.sides != 1;

@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "builder.hpp"
+#include "rib/checked.hpp"
 
 namespace rib::render::detail {
 namespace {
@@ -64,10 +65,15 @@ struct PatchJob {
     std::size_t uniform = 0;
 };
 
-static void tessellatePatch(Impl& b, const Call& c, std::span<const float> P, const PatchJob& job,
-                            const std::optional<PrimVar>& Cs, const std::optional<PrimVar>& Os,
-                            const std::optional<PrimVar>& st, double u0, double u1, double v0, double v1) {
-    // Tessellation density from the control net in raster units.
+/// Segments in u and v of one patch's grid.
+using PatchSegments = std::array<int, 2>;
+
+static std::uint64_t patchTriangles(const PatchSegments& s) {
+    return 2 * static_cast<std::uint64_t>(s[0]) * static_cast<std::uint64_t>(s[1]);
+}
+
+// Tessellation density from the control net in raster units.
+static PatchSegments patchSegments(const Impl& b, std::span<const float> P, const PatchJob& job) {
     std::vector<Vec3> cp;
     const int n = job.bicubic ? 4 : 2;
     for (int k = 0; k < n * n; ++k) cp.push_back(xformPoint(pointAt(P, job.ctl[static_cast<std::size_t>(k)]), b.ctm));
@@ -84,7 +90,14 @@ static void tessellatePatch(Impl& b, const Call& c, std::span<const float> P, co
     } else {
         du = dv = length(cp[0] - cp[1] - cp[2] + cp[3]) * 0.5;
     }
-    const int nu = b.segmentsFor(du * ppu, 32), nv = b.segmentsFor(dv * ppu, 32);
+    return {b.segmentsFor(du * ppu, 32), b.segmentsFor(dv * ppu, 32)};
+}
+
+static void tessellatePatch(Impl& b, const Call& c, std::span<const float> P, const PatchJob& job,
+                            const PatchSegments& segments, const std::optional<PrimVar>& Cs,
+                            const std::optional<PrimVar>& Os, const std::optional<PrimVar>& st, double u0,
+                            double u1, double v0, double v1) {
+    const int nu = segments[0], nv = segments[1];
     Grid g;
     g.nu = nu + 1, g.nv = nv + 1;
     for (int j = 0; j <= nv; ++j)
@@ -155,8 +168,10 @@ void Impl::patch(const Call& c) {
     job.bicubic = bicubic;
     for (std::size_t k = 0; k < need; ++k) job.ctl[k] = k;
     job.corner = {0, 1, 2, 3};
-    tessellatePatch(*this, c, P->value.floats, job, primvar(c, "Cs", 3, counts), primvar(c, "Os", 3, counts),
-                    primvar(c, "st", 2, counts), 0, 1, 0, 1);
+    const PatchSegments segments = patchSegments(*this, P->value.floats, job);
+    if (!admitTriangles(c, patchTriangles(segments))) return;
+    tessellatePatch(*this, c, P->value.floats, job, segments, primvar(c, "Cs", 3, counts),
+                    primvar(c, "Os", 3, counts), primvar(c, "st", 2, counts), 0, 1, 0, 1);
 }
 
 void Impl::patchMesh(const Call& c) {
@@ -194,23 +209,38 @@ void Impl::patchMesh(const Call& c) {
                        static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv), varyU * varyV};
     auto Cs = primvar(c, "Cs", 3, counts), Os = primvar(c, "Os", 3, counts), st = primvar(c, "st", 2, counts);
     const std::size_t n = bicubic ? 4 : 2;
+    auto jobAt = [&](int pu, int pv) {
+        PatchJob job;
+        job.bicubic = bicubic;
+        for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto iu = (static_cast<std::size_t>(pu) * static_cast<std::size_t>(us) + i) % static_cast<std::size_t>(nu);
+                const auto iv = (static_cast<std::size_t>(pv) * static_cast<std::size_t>(vs) + j) % static_cast<std::size_t>(nv);
+                job.ctl[j * n + i] = iv * static_cast<std::size_t>(nu) + iu;
+            }
+        auto vidx = [&](int a, int bb) {
+            return static_cast<std::size_t>(bb) % varyV * varyU + static_cast<std::size_t>(a) % varyU;
+        };
+        job.corner = {vidx(pu, pv), vidx(pu + 1, pv), vidx(pu, pv + 1), vidx(pu + 1, pv + 1)};
+        job.uniform = static_cast<std::size_t>(pv) * static_cast<std::size_t>(su) + static_cast<std::size_t>(pu);
+        return job;
+    };
+    // Every patch's grid is sized first, so the budget sees the whole mesh before any of it
+    // is built (su x sv <= nu x nv, the points present).
+    std::vector<PatchSegments> segments;
+    segments.reserve(static_cast<std::size_t>(su) * static_cast<std::size_t>(sv));
+    std::uint64_t triangles = 0;
     for (int pv = 0; pv < sv; ++pv)
         for (int pu = 0; pu < su; ++pu) {
-            PatchJob job;
-            job.bicubic = bicubic;
-            for (std::size_t j = 0; j < n; ++j)
-                for (std::size_t i = 0; i < n; ++i) {
-                    const int iu = (pu * us + static_cast<int>(i)) % nu, iv = (pv * vs + static_cast<int>(j)) % nv;
-                    job.ctl[j * n + i] = static_cast<std::size_t>(iv) * static_cast<std::size_t>(nu) + static_cast<std::size_t>(iu);
-                }
-            auto vidx = [&](int a, int bb) {
-                return static_cast<std::size_t>(bb % static_cast<int>(varyV)) * varyU + static_cast<std::size_t>(a % static_cast<int>(varyU));
-            };
-            job.corner = {vidx(pu, pv), vidx(pu + 1, pv), vidx(pu, pv + 1), vidx(pu + 1, pv + 1)};
-            job.uniform = static_cast<std::size_t>(pv) * static_cast<std::size_t>(su) + static_cast<std::size_t>(pu);
-            tessellatePatch(*this, c, Pv, job, Cs, Os, st, static_cast<double>(pu) / su,
-                            static_cast<double>(pu + 1) / su, static_cast<double>(pv) / sv, static_cast<double>(pv + 1) / sv);
+            segments.push_back(patchSegments(*this, Pv, jobAt(pu, pv)));
+            triangles += patchTriangles(segments.back());
         }
+    if (!admitTriangles(c, triangles)) return;
+    for (int pv = 0; pv < sv; ++pv)
+        for (int pu = 0; pu < su; ++pu)
+            tessellatePatch(*this, c, Pv, jobAt(pu, pv), segments[static_cast<std::size_t>(pv) * static_cast<std::size_t>(su) + static_cast<std::size_t>(pu)],
+                            Cs, Os, st, static_cast<double>(pu) / su, static_cast<double>(pu + 1) / su,
+                            static_cast<double>(pv) / sv, static_cast<double>(pv + 1) / sv);
 }
 
 // ---- NuPatch ------------------------------------------------------------------------
@@ -246,22 +276,33 @@ void Impl::nuPatch(const Call& c) {
     const int nu = intOf(c, 0), uorder = intOf(c, 1), nv = intOf(c, 5), vorder = intOf(c, 6);
     const auto uknot = floatsOf(c, 2), vknot = floatsOf(c, 7);
     double umin = floatOf(c, 3), umax = floatOf(c, 4), vmin = floatOf(c, 8), vmax = floatOf(c, 9);
-    if (nu < 1 || nv < 1 || uorder < 1 || vorder < 1 || uorder > 16 || vorder > 16 || nu < uorder || nv < vorder ||
-        uknot.size() != static_cast<std::size_t>(nu + uorder) || vknot.size() != static_cast<std::size_t>(nv + vorder))
-        return badCounts(c, "knot vectors must have n + order entries, with 1 <= order <= min(n, 16)");
-    const std::size_t npts = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
+    if (nu < 1 || nv < 1 || uorder < 1 || vorder < 1 || uorder > 16 || vorder > 16 || nu < uorder || nv < vorder)
+        return badCounts(c, "needs 1 <= order <= min(n, 16) in u and v (nu " + std::to_string(nu) + ", uorder " +
+                                std::to_string(uorder) + ", nv " + std::to_string(nv) + ", vorder " +
+                                std::to_string(vorder) + ")");
+    // Checked: n + order overflows an int for n near 2^31 (the knots need not be present).
+    const std::uint64_t uknots = *checkedAdd(nu, uorder), vknots = *checkedAdd(nv, vorder);   // both >= 1: fit
+    if (uknot.size() != uknots || vknot.size() != vknots)
+        return badCounts(c, "the knot vectors have " + std::to_string(uknot.size()) + " and " +
+                                std::to_string(vknot.size()) + " entries, nu + uorder = " + std::to_string(uknots) +
+                                " and nv + vorder = " + std::to_string(vknots) + " needed");
     const Param* Pw = c.param("Pw");
     const Param* P = c.param("P");
+    const std::uint64_t npts = *checkedMul(nu, nv);   // < 2^62: fits
+    // The control points must be present before anything is sized from nu x nv.
+    const bool havePw = Pw && Pw->value.floats.size() / 4 >= npts;
+    if (!havePw && !(P && P->value.floats.size() / 3 >= npts))
+        return badCounts(c, "nu x nv = " + std::to_string(nu) + " x " + std::to_string(nv) + " = " +
+                                std::to_string(npts) + " control points needed, \"" + (Pw ? "Pw" : "P") + "\" has " +
+                                std::to_string(Pw ? Pw->value.floats.size() / 4 : P ? P->value.floats.size() / 3 : 0));
     std::vector<double> hw(npts * 4);
-    if (Pw && Pw->value.floats.size() >= npts * 4) {
+    if (havePw) {
         for (std::size_t i = 0; i < npts * 4; ++i) hw[i] = Pw->value.floats[i];
-    } else if (P && P->value.floats.size() >= npts * 3) {
+    } else {
         for (std::size_t i = 0; i < npts; ++i) {
             for (std::size_t k = 0; k < 3; ++k) hw[i * 4 + k] = P->value.floats[i * 3 + k];
             hw[i * 4 + 3] = 1;
         }
-    } else {
-        return badCounts(c, "needs nu x nv points in \"P\" or \"Pw\"");
     }
     // Parameter range within the valid knot interval.
     umin = std::max(umin, uknot[static_cast<std::size_t>(uorder - 1)]);
@@ -289,6 +330,7 @@ void Impl::nuPatch(const Call& c) {
     const int gu = std::clamp(segmentsFor(du * ppu, 64) * std::max(1, std::min(spansU, 8)), 1, 256);
     const int gv = std::clamp(segmentsFor(dv * ppu, 64) * std::max(1, std::min(spansV, 8)), 1, 256);
     const int ucount = uorder > 1 ? gu : 1, vcount = vorder > 1 ? gv : 1;
+    if (!admitTriangles(c, 2 * static_cast<std::uint64_t>(ucount) * static_cast<std::uint64_t>(vcount))) return;
     Grid g;
     g.nu = ucount + 1, g.nv = vcount + 1;
     double Nu[16], Nv[16];
@@ -311,7 +353,7 @@ void Impl::nuPatch(const Call& c) {
         }
     }
     // Colours: constant/uniform, or the varying values bilinear over the whole patch's corners.
-    const std::size_t varyU = static_cast<std::size_t>(2 + nu - uorder), varyV = static_cast<std::size_t>(2 + nv - vorder);
+    const std::size_t varyU = static_cast<std::size_t>(nu - uorder) + 2, varyV = static_cast<std::size_t>(nv - vorder) + 2;
     ClassCounts counts{static_cast<std::size_t>(spansU) * static_cast<std::size_t>(spansV), varyU * varyV, npts, varyU * varyV};
     CornerColor cs, os;
     cornerColors(c, counts, cs, os, {0, varyU - 1, (varyV - 1) * varyU, varyV * varyU - 1});
@@ -330,6 +372,7 @@ void Impl::points(const Call& c) {
     const Param* cw = c.param("constantwidth");
     const double constantWidth = cw && !cw->value.floats.empty() ? cw->value.floats[0] : 1.0;
     auto Cs = primvar(c, "Cs", 3, counts), Os = primvar(c, "Os", 3, counts);
+    if (!admitTriangles(c, n)) return;   // one sphere per point
     const std::uint32_t material = currentMaterial();
     const double sign = orientationSign();
     const Mat4 base = ctm;
@@ -401,7 +444,27 @@ void Impl::curves(const Call& c) {
     const bool colours = (Cs && Cs->storage != StorageClass::Constant) || (Os && Os->storage != StorageClass::Constant);
     if (Cs && Cs->storage == StorageClass::Constant) m.constCs = pvColor(*Cs, 0);
     if (Os && Os->storage == StorageClass::Constant) m.constOs = pvColor(*Os, 0);
-    std::size_t vbase = 0, varyBase = 0;
+    // Steps of every segment first (at most one per vertex), so the budget sees the whole
+    // primitive before its ribbons are built.
+    std::vector<int> segmentSteps;
+    std::uint64_t triangles = 0;
+    for (std::size_t ci = 0, vbase = 0; ci < nverts.size(); vbase += static_cast<std::size_t>(nverts[ci]), ++ci) {
+        const int nv = nverts[ci];
+        auto cv = [&](int k) { return xformPoint(pointAt(P->value.floats, vbase + static_cast<std::size_t>(k % nv)), ctm); };
+        for (int s = 0; s < nseg[ci]; ++s) {
+            int steps = 1;
+            if (cubic) {
+                std::array<Vec3, 4> q{};
+                for (int k = 0; k < 4; ++k) q[static_cast<std::size_t>(k)] = cv(s * vstep + k);
+                const double d2 = std::max(length(q[0] - q[1] * 2 + q[2]), length(q[1] - q[2] * 2 + q[3]));
+                steps = segmentsFor(d2 * hullPixelsPerUnit({q[0], q[1], q[2], q[3]}), 32);
+            }
+            segmentSteps.push_back(steps);
+            triangles += 2 * static_cast<std::uint64_t>(steps);
+        }
+    }
+    if (!admitTriangles(c, triangles)) return;
+    std::size_t vbase = 0, varyBase = 0, segmentIndex = 0;
     for (std::size_t ci = 0; ci < nverts.size(); ++ci) {
         const int nv = nverts[ci];
         auto cv = [&](int k) { return xformPoint(pointAt(P->value.floats, vbase + static_cast<std::size_t>(k % nv)), ctm); };
@@ -425,11 +488,9 @@ void Impl::curves(const Call& c) {
         };
         for (int s = 0; s < nseg[ci]; ++s) {
             std::array<Vec3, 4> q{};
-            int steps = 1;
+            const int steps = segmentSteps[segmentIndex++];
             if (cubic) {
                 for (int k = 0; k < 4; ++k) q[static_cast<std::size_t>(k)] = cv(s * vstep + k);
-                const double d2 = std::max(length(q[0] - q[1] * 2 + q[2]), length(q[1] - q[2] * 2 + q[3]));
-                steps = segmentsFor(d2 * hullPixelsPerUnit({q[0], q[1], q[2], q[3]}), 32);
             } else {
                 q[0] = cv(s), q[1] = cv(s + 1);
             }

@@ -11,10 +11,17 @@
 #include <functional>
 #include <optional>
 
+#include "rib/diagnostics.hpp"
 #include "rib/render/image.hpp"
 #include "rib/render/scene.hpp"
 
 namespace rib::render {
+
+/// Budget defaults (docs/ribrender.md, "Budgets"). 8192 x 4096 pixels (8K UHD fits) cost
+/// 20 bytes each in the image, 640 MiB; 256 samples per pixel (16 x 16) keep a worker's tile
+/// buffer at 16 MiB with the widest pixel filter (16 pixels).
+inline constexpr std::uint64_t kDefaultMaxPixels = std::uint64_t{8192} * 4096;
+inline constexpr int kDefaultMaxSamples = 256;
 
 struct RenderOptions {
     /// Samples per pixel side (n x n); 0 = the scene's PixelSamples.
@@ -27,9 +34,29 @@ struct RenderOptions {
     /// Called after each finished tile with (tiles done, tiles total); from worker threads,
     /// serialised.
     std::function<void(int, int)> progress;
+    /// Budgets: a frame whose rendered region (the crop window of the Format) has more
+    /// pixels, or that takes more samples per pixel (x samples times y samples), is refused.
+    std::uint64_t maxPixels = kDefaultMaxPixels;
+    int maxSamples = kDefaultMaxSamples;
 };
 
-/// Renders the crop region of the scene. Never throws; an empty scene renders black.
+/// What a frame costs against the budgets: the pixels rendered (the crop region) and the
+/// samples per pixel, as render() would use them.
+struct FrameCost {
+    std::uint64_t width = 0, height = 0;
+    int xsamples = 1, ysamples = 1;
+    std::uint64_t pixels() const { return width * height; }
+    int samples() const { return xsamples * ysamples; }
+};
+FrameCost frameCost(const Scene& scene, const RenderOptions& options = {});
+
+/// Reports each budget the frame exceeds (render-pixel-budget, render-sample-budget: errors
+/// naming the budget and the ribrender option that raises it); true when it is within all.
+bool checkFrameBudgets(const Scene& scene, const RenderOptions& options, DiagnosticEngine& diags);
+
+/// Renders the crop region of the scene. Never throws; an empty scene renders black. A frame
+/// over the budgets is not rendered: the result is an empty image (width = height = 0), and
+/// checkFrameBudgets() says why.
 Image render(const Scene& scene, const RenderOptions& options = {});
 
 /// RISpec pixel filter value at offset (x, y) pixels from the pixel centre (facts §7.4);

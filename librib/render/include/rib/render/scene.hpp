@@ -59,6 +59,7 @@ struct Camera {
     QuantizeSpec zQuantize{0, 0, 0, 0};
     std::vector<DisplaySpec> displays;
     float shadingRate = 1;   ///< the ShadingRate of the world's first primitive (for reports)
+    SourceRange formatRange, pixelSamplesRange;   ///< where Format / PixelSamples were given (budget reports)
 
     /// FrameAspectRatio in effect: the given one, or xres * pixelAspect / yres.
     float effectiveFrameAspect() const;
@@ -96,6 +97,12 @@ using ProgramRunner = std::function<bool(std::string_view program, std::string_v
 /// not found.
 using TextureResolver = std::function<std::optional<std::filesystem::path>(std::string_view name)>;
 
+/// Tessellation budget defaults (docs/ribrender.md, "Budgets"): a frame's triangle costs about
+/// 220 bytes while it is built and traced, so 2^22 of them stay under 1 GiB; 2^21 per
+/// primitive is the depth at which subdivision surfaces always stopped (1M quads).
+inline constexpr std::uint64_t kDefaultMaxPrimitiveTriangles = std::uint64_t{1} << 21;
+inline constexpr std::uint64_t kDefaultMaxFrameTriangles = std::uint64_t{1} << 22;
+
 struct BuildOptions {
     /// Tessellation tolerance in raster pixels for patches, NURBS, subdivision surfaces and
     /// curves. 0: derived from ShadingRate, 0.25 * sqrt(ShadingRate), the knee measured in docs/accuracy.md.
@@ -106,6 +113,13 @@ struct BuildOptions {
     TextureResolver resolveTexture;
     /// Only build this frame (0-based world-block index); -1 = all.
     int onlyFrame = -1;
+    /// Tessellation budgets (docs/ribrender.md, "Budgets"), checked before a primitive's
+    /// triangles are allocated: the triangles one primitive may become, and all primitives of
+    /// a frame together (each analytic quadric and each point of Points counts as one). A
+    /// primitive over either is skipped with an error; a subdivision surface is refined only
+    /// as deep as the per-primitive budget allows.
+    std::uint64_t maxPrimitiveTriangles = kDefaultMaxPrimitiveTriangles;
+    std::uint64_t maxFrameTriangles = kDefaultMaxFrameTriangles;
 };
 
 /// A request sink that builds Scenes. Each WorldEnd completes one Scene, handed to
