@@ -3,6 +3,10 @@
 // hit exactly at its limit, and counts that lie about the data present.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <string>
 
 #include "render_support.hpp"
@@ -34,7 +38,46 @@ rib::render::BuildOptions triangleBudgets(std::uint64_t perPrimitive, std::uint6
     return o;
 }
 
+// PNG chunk CRC (ISO 3309, as in the PNG specification's sample code).
+std::uint32_t pngCrc(const std::string& bytes) {
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (unsigned char b : bytes) {
+        c ^= b;
+        for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xFFFFFFFFu;
+}
+
+std::string bigEndian(std::uint32_t v) {
+    return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+
+std::string pngChunk(const std::string& type, const std::string& data) {
+    return bigEndian(static_cast<std::uint32_t>(data.size())) + type + data + bigEndian(pngCrc(type + data));
+}
+
 }  // namespace
+
+TEST_CASE("a texture whose header claims more texels than are read is refused before decoding", "[render][budget]") {
+    // A valid PNG header for 9000 x 9000 RGB (81M texels, 1.2 GiB decoded) and no pixel data.
+    const auto path = std::filesystem::temp_directory_path() / "librib_render_huge_texture.png";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << std::string("\x89PNG\r\n\x1a\n", 8)
+            << pngChunk("IHDR", bigEndian(9000) + bigEndian(9000) + std::string("\x08\x02\x00\x00\x00", 5))
+            << pngChunk("IDAT", "") << pngChunk("IEND", "");
+    }
+    rib::render::BuildOptions o;
+    o.resolveTexture = [&](std::string_view) { return std::optional<std::filesystem::path>(path); };
+    RenderFixture f;
+    auto scenes = f.build("WorldBegin\nSurface \"paintedplastic\" \"texturename\" \"huge.png\"\n" + kHexagon +
+                              "WorldEnd\n",
+                          o);
+    std::filesystem::remove(path);
+    REQUIRE(scenes.size() == 1);
+    CHECK(messageOf(f, DiagCode::RenderTextureNotFound) ==
+          "texture \"huge.png\" cannot be read (9000 x 9000 texels (at most 67108864 are read)); texture() returns 1");
+}
 
 TEST_CASE("the pixel budget passes at its limit and refuses one pixel more", "[render][budget]") {
     RenderFixture f;
