@@ -77,3 +77,16 @@ TEST_CASE("a GLB BIN chunk that claims its own header's bytes is refused before 
     CHECK(d.message.find(", past the declared length 388") != std::string::npos);
     CHECK(r.lines.empty());
 }
+
+TEST_CASE("OBJ indices at the edges of 64-bit arithmetic are refused, none wraps into range", "[import][obj][hostile]") {
+    const auto r = rib::test::runObj(hostile("obj-index-extremes.obj"));
+    CHECK_FALSE(r.ok);
+    REQUIRE(r.diagnostics.size() == 4);
+    CHECK(r.diagnostics[0].message ==
+          "vertex index -9223372036854775808 is out of range (3 defined so far); the element is skipped");
+    CHECK(r.locations[0].ends_with("/obj-index-extremes.obj:5:7"));
+    CHECK(r.diagnostics[1].code == DiagCode::ObjIndexOutOfRange);
+    CHECK(r.diagnostics[2].code == DiagCode::ObjMalformed);
+    CHECK(r.diagnostics[3].message == "vertex index -4294967295 is out of range (3 defined so far); the element is skipped");
+    CHECK(r.stats.faces == 1);   // only "f 1 2 3"
+}
