@@ -75,8 +75,8 @@ ValueType TypeSpec::valueElement() const {
     }
 }
 
-std::uint32_t TypeSpec::componentsPerElement(std::uint32_t colorSamples) const {
-    std::uint32_t per = 1;
+std::uint64_t TypeSpec::componentsPerElement(std::uint32_t colorSamples) const {
+    std::uint64_t per = 1;
     if (!reference) {
         switch (type) {
             case BaseType::Point:
@@ -89,7 +89,7 @@ std::uint32_t TypeSpec::componentsPerElement(std::uint32_t colorSamples) const {
             default: per = 1; break;
         }
     }
-    return per * (arraySize == 0 ? 1 : arraySize);
+    return per * (arraySize == 0 ? 1u : arraySize);   // < 2^32 · 2^32: cannot wrap
 }
 
 std::string toString(const TypeSpec& t) {

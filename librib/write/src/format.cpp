@@ -335,7 +335,7 @@ void Formatter::assignArity() {
         std::string token = unquote(text(name->token));
         m_decls.resolve(token, p);
         if (p.source == DeclSource::Unknown || p.source == DeclSource::Malformed) continue;
-        std::uint32_t n = p.spec.componentsPerElement(3);
+        const std::uint64_t n = p.spec.componentsPerElement(3);
         if (p.spec.type == BaseType::Matrix) {
             u.arity = 4;
             u.matrix = true;

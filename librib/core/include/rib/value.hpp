@@ -118,8 +118,9 @@ struct TypeSpec {
     /// The element type of values in RIB: Integer, String or Float (all the others).
     ValueType valueElement() const;
     /// Values per element: 1, 3 (point, vector, normal, colour with 3 samples), 4, 16 ...,
-    /// times arraySize. `colorSamples` is the current ColorSamples count.
-    std::uint32_t componentsPerElement(std::uint32_t colorSamples = 3) const;
+    /// times arraySize. `colorSamples` is the current ColorSamples count. 64-bit: both
+    /// factors come from input (`matrix[268435456]`), and their product is exact.
+    std::uint64_t componentsPerElement(std::uint32_t colorSamples = 3) const;
     friend bool operator==(const TypeSpec&, const TypeSpec&) = default;
 };
 std::ostream& operator<<(std::ostream&, const TypeSpec&);
