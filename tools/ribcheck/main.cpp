@@ -164,6 +164,7 @@ struct RunOptions {
     std::string stdinName = "<stdin>";
     bool color = false;
     std::vector<fs::path> cliSearchPaths;
+    std::uint32_t maxDepth = kDefaultMaxBlockDepth;
 };
 
 FileResult checkFile(const FileJob& job, const RunOptions& run) {
@@ -174,6 +175,7 @@ FileResult checkFile(const FileJob& job, const RunOptions& run) {
     CheckOptions copts;
     copts.validator.profile = s.profile.value_or(Profile::Default);
     copts.followArchives = s.followArchives.value_or(false);
+    copts.maxBlockDepth = run.maxDepth;
     for (const fs::path& p : s.searchPaths) copts.validator.search.extraPaths.push_back(p);
     for (const fs::path& p : run.cliSearchPaths) copts.validator.search.extraPaths.push_back(p);
 
@@ -286,6 +288,10 @@ int main(int argc, char** argv) {
     app.add_option("--ignore", ignore, "do not report these rules (ids or group names)")->allow_extra_args(false);
     app.add_flag("--werror", werror, "treat warnings as errors (exit status 1)");
     app.add_option("--max-errors", maxErrors, "stop reporting after N errors (0 = no limit)");
+    std::uint32_t maxDepth = kDefaultMaxBlockDepth;
+    app.add_option("--max-depth", maxDepth, "nesting budget: stop at a Begin this many blocks deep (default " +
+                                                std::to_string(kDefaultMaxBlockDepth) + ")")
+        ->check(CLI::Range(1u, 100000000u));
     app.add_option("--config", configPath, "use this config file instead of the nearest .ribcheck.toml");
     app.add_flag("--no-config", noConfig, "ignore .ribcheck.toml files");
     app.add_flag("--follow-archives", followArchives, "check ReadArchive'd files too, in place");
@@ -411,6 +417,7 @@ int main(int argc, char** argv) {
 
     RunOptions run;
     run.stdinName = stdinName;
+    run.maxDepth = maxDepth;
     run.color = format == "text" && (color == "always" || (color == "auto" && tools::stdoutIsTerminal()));
     for (const std::string& p : searchPaths) run.cliSearchPaths.emplace_back(p);
 

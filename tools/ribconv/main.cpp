@@ -96,6 +96,10 @@ int main(int argc, char** argv) {
         ->type_name("DIR");
     app.add_flag("--no-integer-floats", floatsOnly,
                  "binary: write every float as 0244/0310, never as a compact integer");
+    std::uint32_t maxDepth = rib::kDefaultMaxBlockDepth;
+    app.add_option("--max-depth", maxDepth, "nesting budget: stop at a Begin this many blocks deep (default " +
+                                                std::to_string(rib::kDefaultMaxBlockDepth) + ")")
+        ->check(CLI::Range(1u, 100000000u));
     app.add_option("--indent", indent, "ASCII: spaces per block level (default 2)")->check(CLI::Range(0, 16));
     app.add_flag("--raw-backslashes", rawBackslashes,
                  "keep backslashes in ASCII strings verbatim (Windows paths, as Aqsis does)");
@@ -131,6 +135,7 @@ int main(int argc, char** argv) {
 
     rib::ParseOptions options;
     options.followArchives = inlineArchives;
+    options.maxBlockDepth = maxDepth;
     options.rawBackslashes = rawBackslashes;
     options.unsignedBinaryIntegers = unsignedInts;
     options.keepNumberSpellings = true;   // the encoders' float-or-double choice without re-reading

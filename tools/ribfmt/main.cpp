@@ -296,6 +296,10 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 16));
     app.add_option("--max-blank-lines", ov.blankLines, "blank lines kept between requests (default 1)")
         ->check(CLI::Range(0, 100));
+    std::uint32_t maxDepth = rib::kDefaultMaxBlockDepth;
+    app.add_option("--max-depth", maxDepth, "nesting budget: stop at a Begin this many blocks deep (default " +
+                                                std::to_string(rib::kDefaultMaxBlockDepth) + ")")
+        ->check(CLI::Range(1u, 100000000u));
     app.add_flag("--normalize-numbers", ov.normalize, "write numbers in their shortest exact form");
     app.add_flag("--no-group-arrays", ov.noGroup, "do not wrap arrays in groups of the element arity");
     try {
@@ -411,7 +415,7 @@ int main(int argc, char** argv) {
             status = kExitUsage;
             continue;
         }
-        rib::DocumentReader reader(sources, id, diags);
+        rib::DocumentReader reader(sources, id, diags, {}, maxDepth);
         rib::FormatRun run;
         run.lines = lines;
         auto syntaxErrors = [&]() {

@@ -35,6 +35,11 @@ constexpr RuleDoc kDocs[] = {
      "A missing archive renders as missing geometry, usually discovered only on the farm.",
      "ReadArchive \"assets/chair.rib\"   # assets/ does not exist", "Option \"searchpath\" \"archive\" [\"/show/assets:@\"]\nReadArchive \"chair.rib\""},
 
+    {D::NestingTooDeep, "input",
+     "A Begin request opens more nested blocks than the nesting budget allows (default 1000, --max-depth; ParseOptions::maxBlockDepth and CheckOptions::maxBlockDepth in the library). Reading stops there.",
+     "Real scenes nest tens of blocks; a file nested a million deep is a mistake or an attack, and every tool would otherwise spend time and memory per level.",
+     "(1001 nested AttributeBegin)", "(the same scene with its hierarchy flattened, or ribcheck --max-depth 2000)"},
+
     // ---- nesting ----
     {D::UnmatchedEnd, "nesting", "An End request (AttributeEnd, WorldEnd, ...) with no open block of its kind.",
      "Renderers report RIE_NESTING and ignore it, but the intended structure is lost: attributes meant to be popped stay in force.",

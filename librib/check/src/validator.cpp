@@ -35,6 +35,8 @@ std::optional<Profile> parseProfile(std::string_view s) {
     return std::nullopt;
 }
 
+static_assert(static_cast<std::size_t>(Block::EditAttribute) + 1 == kBlockKinds);
+
 namespace {
 
 using Names = std::span<const std::string_view>;
@@ -123,14 +125,15 @@ struct OpenBlock {
     Block block;
     RequestId id;
     SourceRange range;
-    std::string op;                 // SolidBegin operation
+    std::size_t scope = 0;          // 1 + index of the innermost state-scoping block at or below, 0 if none
+    std::string op{};               // SolidBegin operation
     // Motion blocks
     std::size_t times = 0;
     std::size_t count = 0;
-    std::optional<RequestId> firstId;
-    SourceRange firstRange;
-    std::vector<std::string> firstParams;
-    std::vector<std::size_t> firstArgSizes;
+    std::optional<RequestId> firstId{};
+    SourceRange firstRange{};
+    std::vector<std::string> firstParams{};
+    std::vector<std::size_t> firstArgSizes{};
     bool mixedReported = false;
 };
 
@@ -159,6 +162,9 @@ struct Validator::Impl {
     ArchiveSearch search;
     GraphicsState state;
     std::vector<OpenBlock> blocks;
+    /// Indices into `blocks` per Block kind, innermost last: every question about the open
+    /// blocks is O(1), however deep the nesting.
+    std::array<std::vector<std::size_t>, kBlockKinds> openAt;
     struct Hash {
         using is_transparent = void;
         std::size_t operator()(std::string_view v) const noexcept { return std::hash<std::string_view>{}(v); }
@@ -197,23 +203,29 @@ struct Validator::Impl {
         return c.args[arg].ints;
     }
 
-    bool inBlock(Block b) const {
-        for (const OpenBlock& o : blocks)
-            if (o.block == b) return true;
-        return false;
-    }
+    bool inBlock(Block b) const { return !openAt[static_cast<std::size_t>(b)].empty(); }
     bool inWorld() const { return inBlock(Block::World); }
     bool worldLike() const { return inWorld() || fragment.value_or(false); }
     const OpenBlock* innermost(Block b) const {
-        for (auto it = blocks.rbegin(); it != blocks.rend(); ++it)
-            if (it->block == b) return &*it;
-        return nullptr;
+        const auto& at = openAt[static_cast<std::size_t>(b)];
+        return at.empty() ? nullptr : &blocks[at.back()];
     }
     /// The innermost block that scopes state: If, Resource and Archive blocks do not.
     const OpenBlock* innermostScope() const {
-        for (auto it = blocks.rbegin(); it != blocks.rend(); ++it)
-            if (it->block != Block::If && it->block != Block::Resource && it->block != Block::Archive) return &*it;
-        return nullptr;
+        return blocks.empty() || blocks.back().scope == 0 ? nullptr : &blocks[blocks.back().scope - 1];
+    }
+    void openBlock(OpenBlock o) {
+        const bool scopes = o.block != Block::If && o.block != Block::Resource && o.block != Block::Archive;
+        o.scope = scopes ? blocks.size() + 1 : (blocks.empty() ? 0 : blocks.back().scope);
+        openAt[static_cast<std::size_t>(o.block)].push_back(blocks.size());
+        blocks.push_back(std::move(o));
+    }
+    /// Closes the open blocks from index `keep` on.
+    void closeBlocksFrom(std::size_t keep) {
+        while (blocks.size() > keep) {
+            openAt[static_cast<std::size_t>(blocks.back().block)].pop_back();
+            blocks.pop_back();
+        }
     }
     std::vector<DiagnosticNote> openedHere(const OpenBlock& o, std::string_view what = {}) const {
         std::string msg = what.empty() ? std::string(toString(o.block)) + " block opened here"
@@ -266,10 +278,10 @@ struct Validator::Impl {
     void nesting(const Call& c, const RequestInfo& info) {
         if (info.block == Block::None) return;
         if (info.role == BlockRole::Begin) {
-            OpenBlock o{info.block, c.id, c.range, {}, 0, 0, std::nullopt, {}, {}, {}, false};
+            OpenBlock o{info.block, c.id, c.range};
             if (c.id == RequestId::SolidBegin) o.op = std::string(str(c, 0));
             if (c.id == RequestId::MotionBegin && !c.args.empty()) o.times = c.args[0].size();
-            blocks.push_back(std::move(o));
+            openBlock(std::move(o));
             return;
         }
         if (info.role == BlockRole::Else) return;   // checked as context (InIf)
@@ -283,12 +295,11 @@ struct Validator::Impl {
         }
         if (blocks.back().block == info.block) {
             finishBlock(blocks.back(), c);
-            blocks.pop_back();
+            closeBlocksFrom(blocks.size() - 1);
             return;
         }
-        auto it = std::find_if(blocks.rbegin(), blocks.rend(),
-                               [&](const OpenBlock& o) { return o.block == info.block; });
-        if (it == blocks.rend()) {
+        const OpenBlock* match = innermost(info.block);
+        if (!match) {
             report(DiagCode::UnmatchedEnd, c.nameRange.valid() ? c.nameRange : c.range,
                    std::string(info.name) + " without a matching " + beginName(info.block) +
                        " (innermost open block is " + std::string(requestName(blocks.back().id)) + ")",
@@ -298,14 +309,14 @@ struct Validator::Impl {
         // Crossed blocks: report the blocks closed implicitly, then recover by closing them.
         const OpenBlock& inner = blocks.back();
         std::vector<DiagnosticNote> notes = openedHere(inner, std::string(requestName(inner.id)) + " opened here");
-        notes.push_back(DiagnosticNote{it->range, std::string(requestName(it->id)) + " opened here"});
+        notes.push_back(DiagnosticNote{match->range, std::string(requestName(match->id)) + " opened here"});
         report(DiagCode::MismatchedEnd, c.nameRange.valid() ? c.nameRange : c.range,
-               std::string(info.name) + " closes " + std::string(requestName(it->id)) + " but " +
+               std::string(info.name) + " closes " + std::string(requestName(match->id)) + " but " +
                    std::string(requestName(inner.id)) + " is still open",
                std::move(notes));
-        const std::size_t keep = static_cast<std::size_t>(std::distance(it, blocks.rend())) - 1;
+        const std::size_t keep = static_cast<std::size_t>(match - blocks.data());
         finishBlock(blocks[keep], c);
-        blocks.resize(keep);
+        closeBlocksFrom(keep);
     }
 
     static std::string beginName(Block b) {
@@ -1596,15 +1607,29 @@ struct Validator::Impl {
     void finish() {
         if (finished) return;
         finished = true;
-        for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) {
+        // Innermost first; past a few, one finding for the rest (a file can leave a
+        // thousand blocks open, and a thousand findings would bury everything else).
+        constexpr std::size_t kListed = 8;
+        std::size_t listed = 0;
+        for (auto it = blocks.rbegin(); it != blocks.rend(); ++it, ++listed) {
             std::vector<DiagnosticNote> notes;
             if (lastRange.valid() && lastRange != it->range)
                 notes.push_back(DiagnosticNote{lastRange, "input ends after this request"});
+            if (listed == kListed && blocks.size() > kListed + 1) {
+                const OpenBlock& outermost = blocks.front();
+                notes.push_back(DiagnosticNote{outermost.range, "the outermost of them, " +
+                                                                    std::string(requestName(outermost.id)) + ", opened here"});
+                report(DiagCode::UnclosedBlock, it->range,
+                       "this block and the " + std::to_string(blocks.size() - kListed - 1) +
+                           " blocks around it are never closed",
+                       std::move(notes));
+                break;
+            }
             report(DiagCode::UnclosedBlock, it->range,
                    std::string(toString(it->block)) + " block opened here is never closed by " + endName(it->block),
                    std::move(notes));
         }
-        blocks.clear();
+        closeBlocksFrom(0);
         if (fragment.value_or(true)) return;   // declarations in fragments serve their includers
         std::vector<const std::pair<const std::string, Declared>*> unused;
         for (const auto& e : declared)
@@ -1666,6 +1691,7 @@ void checkInput(SourceManager& sources, FileId file, DiagnosticSink& out, const 
     forward.to = &validator;
     ParseOptions popts;
     popts.followArchives = options.followArchives;
+    popts.maxBlockDepth = options.maxBlockDepth;
     popts.search = vopts.search;
     parse(sources, file, suppress, diags, popts);
     validator.finish();

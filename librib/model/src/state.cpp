@@ -249,15 +249,21 @@ void GraphicsState::push(Saved::Kind kind, Block block) {
     if (kind != Saved::TransformOnly) m_attributes.push_back(m_attributes.back());
     m_transforms.push_back(m_transforms.back());
     m_saved.push_back(std::move(s));
+    ++m_openSaved[static_cast<std::size_t>(block)];
+}
+
+AttributeState& GraphicsState::writableAttributes() {
+    std::shared_ptr<AttributeState>& top = m_attributes.back();
+    if (top.use_count() > 1) top = std::make_shared<AttributeState>(*top);
+    return *top;
 }
 
 void GraphicsState::pop(Block block) {
-    bool open = false;
-    for (const Saved& s : m_saved) open = open || s.block == block;
-    if (!open) return;
+    if (m_openSaved[static_cast<std::size_t>(block)] == 0) return;
     while (!m_saved.empty()) {
         Saved s = std::move(m_saved.back());
         m_saved.pop_back();
+        --m_openSaved[static_cast<std::size_t>(s.block)];
         if (s.kind != Saved::TransformOnly && m_attributes.size() > 1) m_attributes.pop_back();
         if (m_transforms.size() > 1) m_transforms.pop_back();
         if (s.options) m_options = *s.options;
@@ -298,7 +304,9 @@ std::int32_t n(const Call& c, std::size_t arg) {
     if (arg >= c.args.size()) return 0;
     const Value& v = c.args[arg];
     if (!v.ints.empty()) return v.ints[0];
-    if (!v.floats.empty()) return static_cast<std::int32_t>(v.floats[0]);
+    // A float where an integer is meant: out of range (1e30, NaN) the cast would be undefined.
+    if (!v.floats.empty())
+        return std::fabs(v.floats[0]) < 2e9f ? static_cast<std::int32_t>(v.floats[0]) : 0;
     return 0;
 }
 std::string_view s(const Call& c, std::size_t arg) {
@@ -307,10 +315,6 @@ std::string_view s(const Call& c, std::size_t arg) {
 }
 bool has(const Call& c, std::size_t arg, std::size_t count) {
     return arg < c.args.size() && c.args[arg].size() >= count && !c.args[arg].isString();
-}
-int basisStep(std::string_view name, int given) {
-    (void)name;
-    return given;
 }
 }  // namespace
 
@@ -322,7 +326,8 @@ void GraphicsState::apply(const Call& c) {
         if (c.id == RequestId::ArchiveEnd) --m_archiveDepth;
         return;
     }
-    AttributeState& attr = m_attributes.back();
+    // Written through attr(), so a request that leaves the attributes alone copies nothing.
+    const auto attr = [this]() -> AttributeState& { return writableAttributes(); };
     switch (c.id) {
     // -- structure
     case RequestId::FrameBegin:
@@ -471,75 +476,75 @@ void GraphicsState::apply(const Call& c) {
     case RequestId::ColorSamples:
         if (!c.args.empty() && c.args[0].size() >= 3 && c.args[0].size() % 3 == 0) {
             m_options.colorSamples = static_cast<std::uint32_t>(c.args[0].size() / 3);
-            attr.color.assign(m_options.colorSamples, 1.f);
-            attr.opacity.assign(m_options.colorSamples, 1.f);
+            attr().color.assign(m_options.colorSamples, 1.f);
+            attr().opacity.assign(m_options.colorSamples, 1.f);
         }
         break;
     // -- attributes
     case RequestId::Color:
     case RequestId::Opacity:
         if (!c.args.empty() && !c.args[0].floats.empty()) {
-            auto& dst = c.id == RequestId::Color ? attr.color : attr.opacity;
+            auto& dst = c.id == RequestId::Color ? attr().color : attr().opacity;
             dst.assign(c.args[0].floats.begin(), c.args[0].floats.end());
         }
         break;
-    case RequestId::Surface: attr.surface = std::string(s(c, 0)); break;
-    case RequestId::Displacement: attr.displacement = std::string(s(c, 0)); break;
-    case RequestId::Atmosphere: attr.atmosphere = std::string(s(c, 0)); break;
+    case RequestId::Surface: attr().surface = std::string(s(c, 0)); break;
+    case RequestId::Displacement: attr().displacement = std::string(s(c, 0)); break;
+    case RequestId::Atmosphere: attr().atmosphere = std::string(s(c, 0)); break;
     case RequestId::ShadingRate:
-        if (has(c, 0, 1)) attr.shadingRate = f(c, 0);
+        if (has(c, 0, 1)) attr().shadingRate = f(c, 0);
         break;
-    case RequestId::ShadingInterpolation: attr.shadingInterpolation = std::string(s(c, 0)); break;
-    case RequestId::Matte: attr.matte = n(c, 0) != 0; break;
+    case RequestId::ShadingInterpolation: attr().shadingInterpolation = std::string(s(c, 0)); break;
+    case RequestId::Matte: attr().matte = n(c, 0) != 0; break;
     case RequestId::Orientation: {
         const std::string_view o = s(c, 0);
-        if (o == "outside") attr.orientation = Orientation::Outside;
-        else if (o == "inside") attr.orientation = Orientation::Inside;
-        else if (o == "lh") attr.orientation = Orientation::LeftHanded;
-        else if (o == "rh") attr.orientation = Orientation::RightHanded;
+        if (o == "outside") attr().orientation = Orientation::Outside;
+        else if (o == "inside") attr().orientation = Orientation::Inside;
+        else if (o == "lh") attr().orientation = Orientation::LeftHanded;
+        else if (o == "rh") attr().orientation = Orientation::RightHanded;
         break;
     }
     case RequestId::ReverseOrientation:
-        switch (attr.orientation) {
-        case Orientation::Outside: attr.orientation = Orientation::Inside; break;
-        case Orientation::Inside: attr.orientation = Orientation::Outside; break;
-        case Orientation::LeftHanded: attr.orientation = Orientation::RightHanded; break;
-        case Orientation::RightHanded: attr.orientation = Orientation::LeftHanded; break;
+        switch (attr().orientation) {
+        case Orientation::Outside: attr().orientation = Orientation::Inside; break;
+        case Orientation::Inside: attr().orientation = Orientation::Outside; break;
+        case Orientation::LeftHanded: attr().orientation = Orientation::RightHanded; break;
+        case Orientation::RightHanded: attr().orientation = Orientation::LeftHanded; break;
         }
         break;
-    case RequestId::Sides: attr.sides = n(c, 0); break;
+    case RequestId::Sides: attr().sides = n(c, 0); break;
     case RequestId::Basis:
         if (c.args.size() >= 4) {
-            attr.uBasis = c.args[0].isString() ? std::string(s(c, 0)) : std::string("(matrix)");
-            attr.vBasis = c.args[2].isString() ? std::string(s(c, 2)) : std::string("(matrix)");
-            attr.uStep = basisStep(attr.uBasis, n(c, 1));
-            attr.vStep = basisStep(attr.vBasis, n(c, 3));
+            attr().uBasis = c.args[0].isString() ? std::string(s(c, 0)) : std::string("(matrix)");
+            attr().vBasis = c.args[2].isString() ? std::string(s(c, 2)) : std::string("(matrix)");
+            attr().uStep = n(c, 1);
+            attr().vStep = n(c, 3);
         }
         break;
     case RequestId::TextureCoordinates:
         if (has(c, 0, 8))
-            for (std::size_t i = 0; i < 8; ++i) attr.textureCoordinates[i] = f(c, 0, i);
+            for (std::size_t i = 0; i < 8; ++i) attr().textureCoordinates[i] = f(c, 0, i);
         break;
     case RequestId::LightSource:
     case RequestId::AreaLightSource:
         if (c.args.size() >= 2) {
             const std::string key = handleKey(c.args[1]);
             m_lights[key] = HandleInfo{c.range, handleScope()};
-            attr.lightsOn.insert(key);
+            attr().lightsOn.insert(key);
         }
         break;
     case RequestId::Light:
         if (c.args.size() >= 2) {
             const std::string key = handleKey(c.args[1]);
             m_lights[key] = HandleInfo{c.range, handleScope()};
-            attr.lightsOn.insert(key);
+            attr().lightsOn.insert(key);
         }
         break;
     case RequestId::Illuminate:
         if (c.args.size() >= 2) {
             const std::string key = handleKey(c.args[0]);
-            if (n(c, 1) != 0) attr.lightsOn.insert(key);
-            else attr.lightsOn.erase(key);
+            if (n(c, 1) != 0) attr().lightsOn.insert(key);
+            else attr().lightsOn.erase(key);
         }
         break;
     // -- transformations

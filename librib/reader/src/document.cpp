@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "budget.hpp"
 #include "rib/buffer_memory.hpp"
 #include "rib/lexer.hpp"
 
@@ -721,10 +722,35 @@ struct DocumentReader::Impl {
     std::uint64_t endOffset = 0;
     std::uint32_t trailingNewlines = 0;
     DocumentItem current;
+    std::uint32_t maxBlockDepth = kDefaultMaxBlockDepth;
+    std::uint32_t blockDepth = 0;
+
+    /// Counts the item's block role; false (after the report) when a Begin passes the budget.
+    bool withinBlockBudget(const DocumentItem& item) {
+        const BlockRole role = item.request && item.id ? requestInfo(*item.id).role : BlockRole::None;
+        if (role == BlockRole::End && blockDepth > 0) --blockDepth;
+        if (role != BlockRole::Begin) return true;
+        if (blockDepth < maxBlockDepth) {
+            ++blockDepth;
+            return true;
+        }
+        SourceRange at{file, item.firstLine, 0, item.begin, item.begin + item.tokens.front().size};
+        if (item.firstLine != 0 && item.begin >= item.windowBase && item.begin - item.windowBase <= item.window.size()) {
+            const std::string_view before = item.window.substr(0, static_cast<std::size_t>(item.begin - item.windowBase));
+            const std::size_t nl = before.rfind('\n');
+            at.column = static_cast<std::uint32_t>(before.size() - (nl == std::string_view::npos ? 0 : nl + 1) + 1);
+        }
+        diags.report(DiagCode::NestingTooDeep, at, detail::nestingBudgetMessage(requestName(*item.id), maxBlockDepth));
+        hasErrors = true;
+        return false;
+    }
 };
 
-DocumentReader::DocumentReader(SourceManager& sources, FileId file, DiagnosticEngine& diags, LexOptions options)
-    : m_impl(std::make_unique<Impl>(sources, file, diags, options)) {}
+DocumentReader::DocumentReader(SourceManager& sources, FileId file, DiagnosticEngine& diags, LexOptions options,
+                               std::uint32_t maxBlockDepth)
+    : m_impl(std::make_unique<Impl>(sources, file, diags, options)) {
+    m_impl->maxBlockDepth = maxBlockDepth;
+}
 
 DocumentReader::~DocumentReader() = default;
 
@@ -743,6 +769,10 @@ const DocumentItem* DocumentReader::next() {
     }
     m.current = m.ready[m.readyPos++];
     m.fillWindow(m.current);
+    if (!m.withinBlockBudget(m.current)) {
+        m.done = true;
+        return nullptr;
+    }
     return &m.current;
 }
 

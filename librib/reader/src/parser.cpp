@@ -18,6 +18,7 @@
 #include "rib/lexer.hpp"
 #include "rib/request.hpp"
 #include "binder.hpp"
+#include "budget.hpp"
 
 namespace rib {
 
@@ -110,6 +111,8 @@ private:
     /// False when the ReadArchive cannot be followed statically and goes to the handler.
     bool followArchive(FileState& fs, const Call& call);
     void afterDispatch(const Call& call);
+    /// Counts the call's block role; false (and the parse stops) when a Begin passes the budget.
+    bool withinBlockBudget(const Call& call);
 
     SourceManager& m_sources;
     RequestHandler& m_handler;
@@ -121,6 +124,7 @@ private:
     std::size_t m_errorBase = 0;
     bool m_stop = false;
     std::uint32_t m_depth = 0;
+    std::uint32_t m_blockDepth = 0;                // open Begin/End blocks, across archives
     std::vector<std::filesystem::path> m_stack;    // canonical paths of open inputs
     std::unordered_set<std::string> m_inlineArchives;
 };
@@ -164,6 +168,22 @@ void Parser::afterDispatch(const Call& call) {
             break;
         default: break;
     }
+}
+
+bool Parser::withinBlockBudget(const Call& call) {
+    const BlockRole role = call.info().role;
+    if (role == BlockRole::End) {
+        if (m_blockDepth > 0) --m_blockDepth;
+    } else if (role == BlockRole::Begin) {
+        if (m_blockDepth >= m_options.maxBlockDepth) {
+            report(DiagCode::NestingTooDeep, call.nameRange.valid() ? call.nameRange : call.range,
+                   detail::nestingBudgetMessage(call.name(), m_options.maxBlockDepth));
+            m_stop = true;
+            return false;
+        }
+        ++m_blockDepth;
+    }
+    return true;
 }
 
 bool Parser::followArchive(FileState& fs, const Call& call) {
@@ -240,6 +260,10 @@ void Parser::finishRequest(FileState& fs) {
                               call->args.size() == 1 &&
                               !m_inlineArchives.count(std::string(call->args[0].asString())) &&
                               followArchive(fs, *call);
+        if (!replaced && !withinBlockBudget(*call)) {
+            b.reset();
+            return;
+        }
         if (!replaced) {
             m_handler.request(*call);
             afterDispatch(*call);

@@ -76,6 +76,13 @@ enum class Block : std::uint8_t {
 };
 std::string_view toString(Block);
 enum class BlockRole : std::uint8_t { None, Begin, End, Else };
+inline constexpr std::size_t kBlockKinds = 14;   ///< number of Block enumerators
+
+/// The default budget for nested Begin/End blocks (ParseOptions, FormatRun, --max-depth).
+/// The deepest file of the shared corpus nests 14 blocks; scene-graph exports stay in the
+/// tens. 1000 leaves ample room and keeps every tool's cost per level small (a formatted
+/// line at the budget is indented 2000 spaces); hostile files nest 10^6 deep.
+inline constexpr std::uint32_t kDefaultMaxBlockDepth = 1000;
 
 enum class Origin : std::uint8_t {
     RiSpec,    ///< RISpec 3.1/3.2

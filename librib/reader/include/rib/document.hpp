@@ -124,7 +124,10 @@ class DocumentReader {
 public:
     /// Streams `file` (SourceManager::stream: a mapping, or bounded buffers for gzip and
     /// pipes). A read or decompression error is reported at the end, as parse() does.
-    DocumentReader(SourceManager& sources, FileId file, DiagnosticEngine& diags, LexOptions options = {});
+    /// A Begin request past `maxBlockDepth` open blocks reports nesting-too-deep and ends
+    /// the items there (hasErrors() is then true), as parse() does with its budget.
+    DocumentReader(SourceManager& sources, FileId file, DiagnosticEngine& diags, LexOptions options = {},
+                   std::uint32_t maxBlockDepth = kDefaultMaxBlockDepth);
     ~DocumentReader();
     DocumentReader(const DocumentReader&) = delete;
     DocumentReader& operator=(const DocumentReader&) = delete;

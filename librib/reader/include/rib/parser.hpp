@@ -68,6 +68,9 @@ struct ParseOptions {
     /// A single request larger than this (bytes of source) is an error and skipped, so a
     /// corrupt length field cannot make the parser allocate without bound.
     std::size_t maxRequestBytes = std::size_t{1} << 31;
+    /// Begin/End blocks nested deeper than this (archives followed included) stop the
+    /// parse with a nesting-too-deep error, so no handler ever sees a deeper stack.
+    std::uint32_t maxBlockDepth = kDefaultMaxBlockDepth;
     /// Give every float value its elements' spellings (Value::spellings), for writers that
     /// must keep each number's decimal value (ribconv's float-or-double choice).
     bool keepNumberSpellings = false;

@@ -81,6 +81,8 @@ namespace rib {
 struct CheckOptions {
     ValidatorOptions validator;
     bool followArchives = false;
+    /// The parser's nesting budget (ParseOptions::maxBlockDepth).
+    std::uint32_t maxBlockDepth = kDefaultMaxBlockDepth;
 };
 void checkInput(SourceManager& sources, FileId file, DiagnosticSink& out, const CheckOptions& options,
                 const std::function<void(DiagnosticEngine&)>& configure = {});

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -126,7 +127,7 @@ public:
     void request(const Call& c) override { apply(c); }
 
     const OptionState& options() const { return m_options; }
-    const AttributeState& attributes() const { return m_attributes.back(); }
+    const AttributeState& attributes() const { return *m_attributes.back(); }
     /// Current transformation: world->camera before WorldBegin, object->world inside.
     const Matrix4& ctm() const { return m_transforms.back(); }
     /// World-to-camera transform saved at WorldBegin (identity before).
@@ -162,14 +163,18 @@ private:
         std::optional<OptionState> options;
     };
     void push(Saved::Kind, Block);
+    /// The current attributes, copied first if an enclosing block shares them: a push
+    /// shares the state (10^6 nested AttributeBegin cost no copies), a write copies once.
+    AttributeState& writableAttributes();
     /// Pops down to and including the innermost saved `block`; nothing if none is open.
     void pop(Block);
     void transform(const Matrix4& t) { m_transforms.back() = t * m_transforms.back(); }
 
     OptionState m_options;
-    std::vector<AttributeState> m_attributes{AttributeState{}};
+    std::vector<std::shared_ptr<AttributeState>> m_attributes{std::make_shared<AttributeState>()};
     std::vector<Matrix4> m_transforms{Matrix4{}};
     std::vector<Saved> m_saved;
+    std::array<std::uint32_t, kBlockKinds> m_openSaved{};   ///< entries of m_saved per Block
     Matrix4 m_worldToCamera;
     std::optional<Matrix4> m_cameraToWorld = Matrix4{};
     std::map<std::string, Matrix4, std::less<>> m_coordinateSystems;
