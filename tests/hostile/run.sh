@@ -1,0 +1,62 @@
+#!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
+# Runs one tool on one hostile input under limits and checks the bar of issue 12:
+# exit status 0, 1 or 2 (not a signal, not the time limit), at most 16 KiB of diagnostics,
+# no C0 control byte but \n and \t in diagnostics. Known failures (known_failures.txt,
+# "<input> <tool> <helper>") that still fail exit 77 (CTest: skipped, with the reason);
+# a listed case that passes fails, so its entry gets removed.
+# With --expect-clean (the controls) the tool must also exit 0.
+# Usage: run.sh <tool> <exe> <input> <workdir> <known_failures.txt> [--expect-clean]
+tool=$1 exe=$2 input=$3 work=$4 known=$5 clean=$6
+name=$(basename "$input")
+mkdir -p "$work" || exit 1
+out="$work/stdout" err="$work/stderr"
+case $tool in
+    ribcheck)       set -- "$exe" --follow-archives "$input" ;;
+    ribfmt)         set -- "$exe" "$input" ;;
+    ribconv-binary) set -- "$exe" --binary -o "$work/out.rib" "$input" ;;
+    ribconv-ascii)  set -- "$exe" --ascii --inline-archives -o "$work/out.rib" "$input" ;;
+    ribrender)      set -- "$exe" -q --threads 1 --samples 1 --crop 0 0.05 0 0.05 -o "$work/out.png" "$input" ;;
+    gltf2rib|obj2rib) set -- "$exe" -o "$work/out.rib" "$input" ;;
+    *) echo "run.sh: unknown tool $tool"; exit 1 ;;
+esac
+
+# 2 GiB of address space, 256 MiB per output file, 10 s of wall time (SIGKILL after).
+( ulimit -v 2097152 && ulimit -f 524288 && exec timeout -s KILL 10 "$@" ) >"$out" 2>"$err"
+rc=$?
+
+problems=""
+[ "$clean" = --expect-clean ] && [ "$rc" != 0 ] && problems="$problems; a clean input must exit 0, exited $rc"
+case $rc in
+    0|1|2) ;;
+    137) problems="$problems; killed after 10 s (or out of memory)" ;;
+    *) if [ "$rc" -gt 128 ]; then problems="$problems; died of signal $((rc - 128))"
+       else problems="$problems; exit status $rc (expected 0, 1 or 2)"; fi ;;
+esac
+# Diagnostics: stderr for every tool, stdout too for ribcheck (its report).
+diag_files="$err"
+[ "$tool" = ribcheck ] && diag_files="$err $out"
+for f in $diag_files; do
+    size=$(wc -c < "$f")
+    [ "$size" -gt 16384 ] && problems="$problems; $(basename "$f") has $size bytes of diagnostics (limit 16384)"
+    if LC_ALL=C tr -d '\n\t\040-\176\200-\377' < "$f" | LC_ALL=C grep -q .; then
+        problems="$problems; $(basename "$f") holds raw control bytes"
+    fi
+done
+
+listed=$(awk -v n="$name" -v t="$tool" '$1 == n && $2 == t { print $3 }' "$known")
+if [ -n "$problems" ]; then
+    echo "$tool $name:${problems#;}"
+    echo "--- first lines of stderr:"; head -c 1500 "$err" | LC_ALL=C tr -c '\n\t\040-\176' '?'; echo
+    if [ -n "$listed" ]; then
+        echo "known failure, waiting for helper '$listed' (tests/hostile/known_failures.txt)"
+        exit 77
+    fi
+    exit 1
+fi
+if [ -n "$listed" ]; then
+    echo "$tool $name passes now: remove its line (helper '$listed') from tests/hostile/known_failures.txt"
+    exit 1
+fi
+echo "$tool $name: exit $rc, within the limits"
+exit 0
