@@ -4,4 +4,5 @@
 librib_add_library(rib_model EXPORT_NAME model
   SOURCES
     src/state.cpp
+    src/counts.cpp
   PUBLIC_DEPS librib::core)

@@ -18,4 +18,4 @@ librib_add_library(rib_render EXPORT_NAME render
     src/render.cpp
     src/image_io.cpp
   PUBLIC_DEPS librib::core
-  PRIVATE_DEPS rib_geom PNG::PNG TIFF::TIFF OpenEXR::OpenEXR Threads::Threads)
+  PRIVATE_DEPS librib::model rib_geom PNG::PNG TIFF::TIFF OpenEXR::OpenEXR Threads::Threads)

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "rib/check/suppress.hpp"
+#include "rib/checked.hpp"
+#include "rib/model/counts.hpp"
 #include "rib/declare.hpp"
 
 namespace rib {
@@ -141,11 +143,6 @@ struct Declared {
     SourceRange at;
     TypeSpec spec;
     bool used = false;
-};
-
-/// Element counts of one primitive per storage class (constant is always 1).
-struct Counts {
-    std::size_t uniform = 1, varying = 1, vertex = 1, faceVarying = 1, faceVertex = 1;
 };
 
 }  // namespace
@@ -1120,7 +1117,7 @@ struct Validator::Impl {
     }
 
     void checkPrimitive(const Call& c) {
-        Counts k;
+        ClassCounts k;
         bool countable = true;
         const Position pos = position(c);
         const std::size_t nP = pos.count();
@@ -1222,43 +1219,33 @@ struct Validator::Impl {
                 range(c, nu <= 0 ? 1 : 3, false, "PatchMesh nu and nv must be > 0");
                 return;
             }
-            auto segments = [&](std::int32_t n, bool periodic, std::int32_t step, std::size_t arg, char dir) -> std::int64_t {
-                if (!bicubic) {
-                    if (n < 2) {
-                        range(c, arg, false, std::string("bilinear PatchMesh n") + dir + " must be >= 2");
-                        return -1;
-                    }
-                    return periodic ? n : n - 1;
-                }
-                if (step <= 0) return -1;
-                if (periodic) {
-                    if (n % step != 0) {
-                        report(DiagCode::BasisStepMismatch, at(c.args[arg], c),
-                               std::string("periodic bicubic PatchMesh n") + dir + " = " + std::to_string(n) +
-                                   " is not a multiple of the " + dir + " basis step " + std::to_string(step));
-                        return -1;
-                    }
-                    return n / step;
-                }
-                if (n < 4 || (n - 4) % step != 0) {
+            // The rule is model's (segmentsAlong); this only explains why n does not fit it.
+            auto segments = [&](std::int32_t n, bool periodic, std::int32_t step, std::size_t arg, char dir) -> std::optional<std::uint64_t> {
+                const auto found = segmentsAlong(n, bicubic, periodic, step);
+                if (found || (bicubic && step <= 0)) return found;
+                if (!bicubic)
+                    range(c, arg, false, std::string("bilinear PatchMesh n") + dir + " must be >= 2");
+                else if (periodic)
+                    report(DiagCode::BasisStepMismatch, at(c.args[arg], c),
+                           std::string("periodic bicubic PatchMesh n") + dir + " = " + std::to_string(n) +
+                               " is not a multiple of the " + dir + " basis step " + std::to_string(step));
+                else
                     report(DiagCode::BasisStepMismatch, at(c.args[arg], c),
                            std::string("bicubic PatchMesh n") + dir + " = " + std::to_string(n) + " does not fit the " + dir +
                                " basis step " + std::to_string(step) + " (needs 4 + k·" + std::to_string(step) + ")");
-                    return -1;
-                }
-                return (n - 4) / step + 1;
+                return std::nullopt;
             };
             const auto su = segments(nu, uper, state.attributes().uStep, 1, 'u');
             const auto sv = segments(nv, vper, state.attributes().vStep, 3, 'v');
-            k.vertex = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
-            if (su < 0 || sv < 0) {
+            k.vertex = static_cast<std::uint64_t>(nu) * static_cast<std::uint64_t>(nv);   // < 2^62
+            if (!su || !sv) {
                 // Only the vertex count is known.
                 checkCounts(c, k, true);
                 return;
             }
-            k.uniform = static_cast<std::size_t>(su * sv);
-            k.varying = k.faceVarying = k.faceVertex =
-                static_cast<std::size_t>((su + (uper ? 0 : 1)) * (sv + (vper ? 0 : 1)));
+            // Each factor is below 2^31 + 1, so the products fit 64 bits.
+            k.uniform = *su * *sv;
+            k.varying = k.faceVarying = k.faceVertex = (*su + (uper ? 0 : 1)) * (*sv + (vper ? 0 : 1));
             break;
         }
         case RequestId::NuPatch: {
@@ -1275,9 +1262,11 @@ struct Validator::Impl {
                 range(c, nu < uo ? 0 : 5, false, "NuPatch needs n >= order >= 1 in both directions");
                 return;
             }
-            k.vertex = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
-            k.uniform = static_cast<std::size_t>(1 + nu - uo) * static_cast<std::size_t>(1 + nv - vo);
-            k.varying = k.faceVarying = k.faceVertex = static_cast<std::size_t>(2 + nu - uo) * static_cast<std::size_t>(2 + nv - vo);
+            // n >= order >= 1 and n < 2^31: every factor and product fits 64 bits.
+            k.vertex = static_cast<std::uint64_t>(nu) * static_cast<std::uint64_t>(nv);
+            k.uniform = static_cast<std::uint64_t>(1 + nu - uo) * static_cast<std::uint64_t>(1 + nv - vo);
+            k.varying = k.faceVarying = k.faceVertex =
+                static_cast<std::uint64_t>(std::int64_t{2} + nu - uo) * static_cast<std::uint64_t>(std::int64_t{2} + nv - vo);
             if (!ok) countable = true;
             break;
         }
@@ -1346,19 +1335,17 @@ struct Validator::Impl {
             std::size_t varying = 0;
             for (std::size_t i = 0; i < nv.size(); ++i) {
                 const std::int32_t n = nv[i];
-                if (!cubic) {
-                    if (n < 2) { range(c, 1, false, "linear curve " + std::to_string(i) + " has " + std::to_string(n) + " vertices; needs 2"); return; }
-                    varying += static_cast<std::size_t>(n);
+                const auto along = varyingAlong(n, cubic, periodic, step);   // model's segment rule
+                if (along) {
+                    varying += *along;   // <= 2^31 entries of < 2^31: fits 64 bits
                     continue;
                 }
+                if (!cubic) { range(c, 1, false, "linear curve " + std::to_string(i) + " has " + std::to_string(n) + " vertices; needs 2"); return; }
                 if (step <= 0) return;
-                if (periodic ? n % step != 0 : (n < 4 || (n - 4) % step != 0)) {
-                    report(DiagCode::BasisStepMismatch, at(c.args[1], c),
-                           "cubic curve " + std::to_string(i) + " has " + std::to_string(n) + " vertices, which does not fit the v basis step " +
-                               std::to_string(step) + (periodic ? " (needs a multiple of it)" : " (needs 4 + k·" + std::to_string(step) + ")"));
-                    return;
-                }
-                varying += static_cast<std::size_t>(periodic ? n / step : (n - 4) / step + 2);
+                report(DiagCode::BasisStepMismatch, at(c.args[1], c),
+                       "cubic curve " + std::to_string(i) + " has " + std::to_string(n) + " vertices, which does not fit the v basis step " +
+                           std::to_string(step) + (periodic ? " (needs a multiple of it)" : " (needs 4 + k·" + std::to_string(step) + ")"));
+                return;
             }
             k.uniform = nv.size();
             k.vertex = sum(nv);
@@ -1382,7 +1369,7 @@ struct Validator::Impl {
 
     bool knots(const Call& c, std::size_t arg, std::int32_t n, std::int32_t order, char dir) {
         const Value& v = c.args[arg];
-        const std::size_t want = static_cast<std::size_t>(std::max(0, n + order));
+        const std::size_t want = static_cast<std::size_t>(std::max<std::int64_t>(0, std::int64_t{n} + order));
         if (v.size() != want) {
             report(DiagCode::KnotVector, at(v, c),
                    std::string(1, dir) + " knot vector has " + std::to_string(v.size()) + " values; n" + dir + " + " + dir +
@@ -1506,7 +1493,7 @@ struct Validator::Impl {
         const auto order = ints(c, 1), n = ints(c, 5);
         std::size_t knots = 0, points = 0;
         for (std::size_t i = 0; i < curves; ++i) {
-            knots += static_cast<std::size_t>(std::max(0, order[i] + n[i]));
+            knots += static_cast<std::size_t>(std::max<std::int64_t>(0, std::int64_t{order[i]} + n[i]));
             points += static_cast<std::size_t>(std::max(0, n[i]));
         }
         if (c.args[2].size() != knots) {
@@ -1571,35 +1558,27 @@ struct Validator::Impl {
                    "stringargs has " + std::to_string(c.args[7].size()) + " values; nargs ask for " + std::to_string(nStrings));
     }
 
-    void checkCounts(const Call& c, const Counts& k, bool vertexOnly) {
+    void checkCounts(const Call& c, const ClassCounts& k, bool vertexOnly) {
         for (const Param& p : c.params) {
-            if (p.source == DeclSource::Unknown || p.source == DeclSource::Malformed) continue;
             if (p.value.type == ValueType::EmptyArray) continue;
-            std::size_t elements = 1;
-            switch (p.spec.storage) {
-            case StorageClass::Constant: elements = 1; break;
-            case StorageClass::Uniform: elements = k.uniform; break;
-            case StorageClass::Varying: elements = k.varying; break;
-            case StorageClass::Vertex: elements = k.vertex; break;
-            case StorageClass::FaceVarying: elements = k.faceVarying; break;
-            case StorageClass::FaceVertex: elements = k.faceVertex; break;
-            }
             if (vertexOnly && p.spec.storage != StorageClass::Vertex) continue;
-            if (p.spec.isArray && p.spec.arraySize == 0) continue;
-            const std::size_t per = p.spec.componentsPerElement(state.colorSamples());
-            const std::size_t want = elements * per, have = p.value.size();
-            if (want == have) continue;
+            const std::optional<ExpectedValues> e = expectedValues(p, k, state.colorSamples());
+            if (!e) continue;   // undeclared (reported as such) or type[] of any length
+            const std::uint64_t have = p.value.size();
+            if (e->total == have) continue;
             // P of an indexed primitive: index-out-of-range already says it is too short,
             // and unreferenced extra vertices are harmless.
             const bool indexedPosition = (p.name == "P" || p.name == "Pw") &&
                                          (c.id == RequestId::PointsPolygons || c.id == RequestId::PointsGeneralPolygons ||
                                           c.id == RequestId::SubdivisionMesh || c.id == RequestId::HierarchicalSubdivisionMesh);
-            if (indexedPosition && have % per == 0) continue;
-            report(have < want ? DiagCode::ValueCountShort : DiagCode::ValueCountLong,
+            if (indexedPosition && e->perElement != 0 && have % e->perElement == 0) continue;
+            const bool shortOf = !e->total || have < *e->total;
+            report(shortOf ? DiagCode::ValueCountShort : DiagCode::ValueCountLong,
                    p.value.range.valid() ? p.value.range : at(p, c),
                    std::string(toString(p.spec.storage)) + " " + q(p.name) + " on " + std::string(c.name()) + " needs " +
-                       std::to_string(elements) + " × " + std::to_string(per) + " = " + std::to_string(want) +
-                       " values, has " + std::to_string(have));
+                       std::to_string(e->elements) + " × " + std::to_string(e->perElement) + " = " +
+                       (e->total ? std::to_string(*e->total) : std::string("more than 2^64")) + " values, has " +
+                       std::to_string(have));
         }
     }
 

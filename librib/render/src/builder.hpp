@@ -11,11 +11,14 @@
 #include <vector>
 
 #include "builder_impl.hpp"
+#include "rib/checked.hpp"
+#include "rib/model/counts.hpp"
 #include "rib/geom/triangulate.hpp"
 
 namespace rib::render::detail {
 
-/// Element counts of each storage class for one primitive (facts §6.2).
+/// Element counts of each storage class for one primitive (facts §6.2; facevertex is
+/// counted as facevarying). The classification of parameters is model's (countedClass).
 struct ClassCounts {
     std::size_t uniform = 1, varying = 1, vertex = 1, facevarying = 1;
 };

@@ -312,10 +312,13 @@ std::optional<PrimVar> Impl::primvar(const Call& c, std::string_view name, std::
                                      const ClassCounts& counts) {
     const Param* p = c.param(name);
     if (!p || p->value.floats.empty()) return std::nullopt;
+    // One classification with the validator (model): an undeclared or malformed parameter
+    // has no known class, so its values are not used.
+    const std::optional<StorageClass> storage = countedClass(*p);
+    if (!storage) return std::nullopt;
     PrimVar pv;
     pv.param = p;
-    pv.storage = (p->source == DeclSource::Unknown || p->source == DeclSource::Malformed) ? StorageClass::Vertex
-                                                                                           : p->spec.storage;
+    pv.storage = *storage;
     pv.values = p->value.floats;
     pv.components = components;
     std::size_t need = 1;
@@ -327,10 +330,13 @@ std::optional<PrimVar> Impl::primvar(const Call& c, std::string_view name, std::
     case StorageClass::FaceVarying:
     case StorageClass::FaceVertex: need = counts.facevarying; break;
     }
-    if (pv.values.size() < need * components) {
+    const std::optional<std::uint64_t> needValues = checkedMul(need, components);
+    if (!needValues || pv.values.size() < *needValues) {
         std::ostringstream os;
-        os << "\"" << name << "\" has " << pv.values.size() << " values, " << toString(pv.storage) << " needs "
-           << need * components << "; ignored";
+        os << "\"" << name << "\" has " << pv.values.size() << " values, " << toString(pv.storage) << " needs ";
+        if (needValues) os << *needValues;
+        else os << "more than 2^64";
+        os << "; ignored";
         diags.report(DiagCode::RenderBadPrimvar, p->tokenRange.valid() ? p->tokenRange : c.range, os.str());
         return std::nullopt;
     }
