@@ -182,13 +182,10 @@ void Impl::patchMesh(const Call& c) {
     if (nu < 2 || nv < 2 || Pv.size() < npts * 3)
         return badCounts(c, "\"P\" must have nu x nv points (nu, nv >= 2)");
     const int us = bicubic ? attr.ubasis.step : 1, vs = bicubic ? attr.vbasis.step : 1;
-    auto segs = [&](int n, bool per, int step) {
-        if (!bicubic) return per ? n : n - 1;
-        if (per) return n % step == 0 ? n / step : -1;
-        return n >= 4 && (n - 4) % step == 0 ? (n - 4) / step + 1 : -1;
-    };
-    const int su = segs(nu, uper, us), sv = segs(nv, vper, vs);
-    if (su <= 0 || sv <= 0) return badCounts(c, "nu/nv do not fit the basis step");
+    // The segment rule is model's, shared with the validator (basis-step-mismatch).
+    const auto segU = segmentsAlong(nu, bicubic, uper, us), segV = segmentsAlong(nv, bicubic, vper, vs);
+    if (!segU || !segV || *segU == 0 || *segV == 0) return badCounts(c, "nu/nv do not fit the basis step");
+    const int su = static_cast<int>(*segU), sv = static_cast<int>(*segV);   // <= nu, nv
     const std::size_t varyU = static_cast<std::size_t>(su + (uper ? 0 : 1)), varyV = static_cast<std::size_t>(sv + (vper ? 0 : 1));
     ClassCounts counts{static_cast<std::size_t>(su) * static_cast<std::size_t>(sv), varyU * varyV,
                        static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv), varyU * varyV};
@@ -380,11 +377,9 @@ void Impl::curves(const Call& c) {
     std::vector<int> nseg;
     std::size_t varyingTotal = 0;
     for (auto n : nverts) {
-        int s = 0;
-        if (!cubic) s = periodic ? n : n - 1;
-        else if (periodic) s = n / vstep;
-        else s = (n - 4) / vstep + 1;
-        if (s < 1) return badCounts(c, "nvertices does not fit the basis step");
+        const auto segments = segmentsAlong(n, cubic, periodic, vstep);   // model's rule, as the validator's
+        if (!segments || *segments == 0) return badCounts(c, "nvertices does not fit the basis step");
+        const int s = static_cast<int>(*segments);   // <= n
         nseg.push_back(s);
         varyingTotal += static_cast<std::size_t>(periodic ? s : s + 1);
     }
