@@ -21,8 +21,10 @@ case $tool in
     *) echo "run.sh: unknown tool $tool"; exit 1 ;;
 esac
 
-# 2 GiB of address space, 256 MiB per output file, 10 s of wall time (SIGKILL after).
-( ulimit -v 2097152 && ulimit -f 524288 && exec timeout -s KILL 10 "$@" ) >"$out" 2>"$err"
+# 2 GiB of address space (HOSTILE_ADDRESS_LIMIT_KIB: "unlimited" under ASan, which reserves
+# terabytes), 256 MiB per output file, 10 s of wall time (SIGKILL after).
+vlimit=${HOSTILE_ADDRESS_LIMIT_KIB:-2097152}
+( ulimit -v "$vlimit" && ulimit -f 524288 && exec timeout -s KILL 10 "$@" ) >"$out" 2>"$err"
 rc=$?
 
 problems=""

@@ -7,6 +7,11 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
   target_compile_features(hostile_generate PRIVATE cxx_std_20)
   target_compile_options(hostile_generate PRIVATE ${LIBRIB_WARNING_FLAGS})
   set(_hostile_dir ${CMAKE_CURRENT_BINARY_DIR}/hostile)
+  # ASan reserves terabytes of address space: there, memory is bounded by ASan, not ulimit -v.
+  set(_hostile_env HOSTILE_ADDRESS_LIMIT_KIB=2097152)
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    set(_hostile_env HOSTILE_ADDRESS_LIMIT_KIB=unlimited)
+  endif()
   add_test(NAME "hostile: generate the big inputs" COMMAND hostile_generate ${_hostile_dir}/inputs)
   set_tests_properties("hostile: generate the big inputs" PROPERTIES FIXTURES_SETUP hostile_inputs LABELS hostile)
 
@@ -57,7 +62,7 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
     add_test(NAME "${_test}"
       COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/run.sh ${_tool} ${_exe_${_tool}} ${_input}
         ${_hostile_dir}/runs/${_tool}-control ${CMAKE_CURRENT_LIST_DIR}/known_failures.txt --expect-clean)
-    set_tests_properties("${_test}" PROPERTIES TIMEOUT 60 LABELS hostile)
+    set_tests_properties("${_test}" PROPERTIES TIMEOUT 60 LABELS hostile ENVIRONMENT ${_hostile_env})
   endforeach()
 
   foreach(_input IN LISTS _hostile_inputs)
@@ -76,7 +81,8 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
       add_test(NAME "${_test}"
         COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/run.sh ${_tool} ${_exe_${_tool}} ${_input}
           ${_hostile_dir}/runs/${_tool}-${_name} ${CMAKE_CURRENT_LIST_DIR}/known_failures.txt)
-      set_tests_properties("${_test}" PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77 LABELS hostile)
+      set_tests_properties("${_test}" PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77 LABELS hostile
+        ENVIRONMENT ${_hostile_env})
       if(_input MATCHES "/inputs/gen_")
         set_tests_properties("${_test}" PROPERTIES FIXTURES_REQUIRED hostile_inputs)
       endif()
