@@ -50,6 +50,13 @@ int main(int argc, char** argv) {
         line += repeat("1 ", kMillion / 2) + "x]\nWorldEnd\n";
         ok &= write(dir / "gen_long_line_10mb.rib", line);
     }
+    // 2 x 200000 parameters on one request each: duplicates used to be found pairwise.
+    {
+        std::string params;
+        for (int i = 0; i < 200000; ++i) params += " \"float k" + std::to_string(i) + "\" 1";
+        ok &= write(dir / "gen_many_parameters.rib", "WorldBegin\nSurface \"plastic\"" + params + " \"float k7\" 2\n" +
+                                                         "Sphere 1 -1 1 360" + params + "\nWorldEnd\n");
+    }
     // Archive fan-out: each of 40 files reads the next twice (2^40 reads if only depth is bounded).
     for (int i = 0; i < 40; ++i) {
         const std::string next = "f" + std::to_string(i + 1) + ".rib";

@@ -35,7 +35,7 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
 
   # The inputs hostile_generate writes (generate.cpp).
   set(_hostile_generated gen_nested_attributes_1e6.rib gen_nested_transforms_unclosed_1e6.rib
-    gen_long_line_10mb.rib gen_archive_fanout.rib)
+    gen_long_line_10mb.rib gen_archive_fanout.rib gen_many_parameters.rib)
   file(GLOB _hostile_committed CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/corpus/hostile/*)
   set(_hostile_inputs ${_hostile_committed})
   foreach(_g IN LISTS _hostile_generated)

@@ -519,16 +519,30 @@ struct Validator::Impl {
     }
 
     // ---- parameter lists -----------------------------------------------------------------------
+    /// The index of the first parameter named like params[i], if it comes before i. Past a
+    /// few parameters the names are hashed: a request may carry 10^5 of them.
+    std::optional<std::size_t> earlierParam(const Call& c, std::size_t i) {
+        const std::string_view name = c.params[i].name;
+        const bool hashed = c.params.size() > 16;
+        if (hashed && i == 0) paramIndex.clear();
+        if (name.empty()) return std::nullopt;
+        if (!hashed) {
+            for (std::size_t j = 0; j < i; ++j)
+                if (c.params[j].name == name) return j;
+            return std::nullopt;
+        }
+        const auto [it, fresh] = paramIndex.emplace(name, i);
+        return fresh ? std::nullopt : std::optional<std::size_t>(it->second);
+    }
+    std::unordered_map<std::string_view, std::size_t> paramIndex;   // earlierParam's, for the current request
+
     void checkParams(const Call& c, const RequestInfo& info) {
         for (std::size_t i = 0; i < c.params.size(); ++i) {
             const Param& p = c.params[i];
-            for (std::size_t j = 0; j < i; ++j)
-                if (c.params[j].name == p.name && !p.name.empty()) {
-                    report(DiagCode::DuplicateParameter, at(p, c),
-                           "parameter " + q(p.name) + " given twice; the last value wins",
-                           {DiagnosticNote{at(c.params[j], c), "first given here"}});
-                    break;
-                }
+            if (const auto j = earlierParam(c, i))
+                report(DiagCode::DuplicateParameter, at(p, c),
+                       "parameter " + q(p.name) + " given twice; the last value wins",
+                       {DiagnosticNote{at(c.params[*j], c), "first given here"}});
             switch (p.source) {
             case DeclSource::Malformed: {
                 if (emptyArrayDeclaration(p)) continue;
