@@ -1597,12 +1597,14 @@ struct Validator::Impl {
     }
 
     // ---- end of input ------------------------------------------------------------------------
+    /// End-of-input findings of one rule listed one by one before the rest are summed up.
+    static constexpr std::size_t kListed = 8;
+
     void finish() {
         if (finished) return;
         finished = true;
         // Innermost first; past a few, one finding for the rest (a file can leave a
         // thousand blocks open, and a thousand findings would bury everything else).
-        constexpr std::size_t kListed = 8;
         std::size_t listed = 0;
         for (auto it = blocks.rbegin(); it != blocks.rend(); ++it, ++listed) {
             std::vector<DiagnosticNote> notes;
@@ -1628,8 +1630,19 @@ struct Validator::Impl {
         for (const auto& e : declared)
             if (!e.second.used) unused.push_back(&e);
         std::sort(unused.begin(), unused.end(), [](auto* a, auto* b) { return a->second.at.begin < b->second.at.begin; });
-        for (auto* e : unused)
+        // The first few one by one, then one finding for the rest (generated files can
+        // declare thousands of names).
+        for (std::size_t i = 0; i < unused.size(); ++i) {
+            const auto* e = unused[i];
+            if (i == kListed && unused.size() > kListed + 1) {
+                report(DiagCode::UnusedDeclaration, e->second.at,
+                       q(e->first) + " and " + std::to_string(unused.size() - kListed - 1) +
+                           " more declarations after it are never used",
+                       {DiagnosticNote{unused.back()->second.at, "the last of them, " + q(unused.back()->first) + ", here"}});
+                break;
+            }
             report(DiagCode::UnusedDeclaration, e->second.at, q(e->first) + " is declared but never used");
+        }
     }
 
     static std::string endName(Block b) {
