@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "rib/check/suppress.hpp"
+#include "rib/checked.hpp"
+#include "rib/model/counts.hpp"
 #include "rib/declare.hpp"
 
 namespace rib {
@@ -34,6 +36,8 @@ std::optional<Profile> parseProfile(std::string_view s) {
     if (s == "prman") return Profile::Prman;
     return std::nullopt;
 }
+
+static_assert(static_cast<std::size_t>(Block::EditAttribute) + 1 == kBlockKinds);
 
 namespace {
 
@@ -123,14 +127,15 @@ struct OpenBlock {
     Block block;
     RequestId id;
     SourceRange range;
-    std::string op;                 // SolidBegin operation
+    std::size_t scope = 0;          // 1 + index of the innermost state-scoping block at or below, 0 if none
+    std::string op{};               // SolidBegin operation
     // Motion blocks
     std::size_t times = 0;
     std::size_t count = 0;
-    std::optional<RequestId> firstId;
-    SourceRange firstRange;
-    std::vector<std::string> firstParams;
-    std::vector<std::size_t> firstArgSizes;
+    std::optional<RequestId> firstId{};
+    SourceRange firstRange{};
+    std::vector<std::string> firstParams{};
+    std::vector<std::size_t> firstArgSizes{};
     bool mixedReported = false;
 };
 
@@ -138,11 +143,6 @@ struct Declared {
     SourceRange at;
     TypeSpec spec;
     bool used = false;
-};
-
-/// Element counts of one primitive per storage class (constant is always 1).
-struct Counts {
-    std::size_t uniform = 1, varying = 1, vertex = 1, faceVarying = 1, faceVertex = 1;
 };
 
 }  // namespace
@@ -159,6 +159,9 @@ struct Validator::Impl {
     ArchiveSearch search;
     GraphicsState state;
     std::vector<OpenBlock> blocks;
+    /// Indices into `blocks` per Block kind, innermost last: every question about the open
+    /// blocks is O(1), however deep the nesting.
+    std::array<std::vector<std::size_t>, kBlockKinds> openAt;
     struct Hash {
         using is_transparent = void;
         std::size_t operator()(std::string_view v) const noexcept { return std::hash<std::string_view>{}(v); }
@@ -197,23 +200,29 @@ struct Validator::Impl {
         return c.args[arg].ints;
     }
 
-    bool inBlock(Block b) const {
-        for (const OpenBlock& o : blocks)
-            if (o.block == b) return true;
-        return false;
-    }
+    bool inBlock(Block b) const { return !openAt[static_cast<std::size_t>(b)].empty(); }
     bool inWorld() const { return inBlock(Block::World); }
     bool worldLike() const { return inWorld() || fragment.value_or(false); }
     const OpenBlock* innermost(Block b) const {
-        for (auto it = blocks.rbegin(); it != blocks.rend(); ++it)
-            if (it->block == b) return &*it;
-        return nullptr;
+        const auto& at = openAt[static_cast<std::size_t>(b)];
+        return at.empty() ? nullptr : &blocks[at.back()];
     }
     /// The innermost block that scopes state: If, Resource and Archive blocks do not.
     const OpenBlock* innermostScope() const {
-        for (auto it = blocks.rbegin(); it != blocks.rend(); ++it)
-            if (it->block != Block::If && it->block != Block::Resource && it->block != Block::Archive) return &*it;
-        return nullptr;
+        return blocks.empty() || blocks.back().scope == 0 ? nullptr : &blocks[blocks.back().scope - 1];
+    }
+    void openBlock(OpenBlock o) {
+        const bool scopes = o.block != Block::If && o.block != Block::Resource && o.block != Block::Archive;
+        o.scope = scopes ? blocks.size() + 1 : (blocks.empty() ? 0 : blocks.back().scope);
+        openAt[static_cast<std::size_t>(o.block)].push_back(blocks.size());
+        blocks.push_back(std::move(o));
+    }
+    /// Closes the open blocks from index `keep` on.
+    void closeBlocksFrom(std::size_t keep) {
+        while (blocks.size() > keep) {
+            openAt[static_cast<std::size_t>(blocks.back().block)].pop_back();
+            blocks.pop_back();
+        }
     }
     std::vector<DiagnosticNote> openedHere(const OpenBlock& o, std::string_view what = {}) const {
         std::string msg = what.empty() ? std::string(toString(o.block)) + " block opened here"
@@ -266,10 +275,10 @@ struct Validator::Impl {
     void nesting(const Call& c, const RequestInfo& info) {
         if (info.block == Block::None) return;
         if (info.role == BlockRole::Begin) {
-            OpenBlock o{info.block, c.id, c.range, {}, 0, 0, std::nullopt, {}, {}, {}, false};
+            OpenBlock o{info.block, c.id, c.range};
             if (c.id == RequestId::SolidBegin) o.op = std::string(str(c, 0));
             if (c.id == RequestId::MotionBegin && !c.args.empty()) o.times = c.args[0].size();
-            blocks.push_back(std::move(o));
+            openBlock(std::move(o));
             return;
         }
         if (info.role == BlockRole::Else) return;   // checked as context (InIf)
@@ -283,12 +292,11 @@ struct Validator::Impl {
         }
         if (blocks.back().block == info.block) {
             finishBlock(blocks.back(), c);
-            blocks.pop_back();
+            closeBlocksFrom(blocks.size() - 1);
             return;
         }
-        auto it = std::find_if(blocks.rbegin(), blocks.rend(),
-                               [&](const OpenBlock& o) { return o.block == info.block; });
-        if (it == blocks.rend()) {
+        const OpenBlock* match = innermost(info.block);
+        if (!match) {
             report(DiagCode::UnmatchedEnd, c.nameRange.valid() ? c.nameRange : c.range,
                    std::string(info.name) + " without a matching " + beginName(info.block) +
                        " (innermost open block is " + std::string(requestName(blocks.back().id)) + ")",
@@ -298,14 +306,14 @@ struct Validator::Impl {
         // Crossed blocks: report the blocks closed implicitly, then recover by closing them.
         const OpenBlock& inner = blocks.back();
         std::vector<DiagnosticNote> notes = openedHere(inner, std::string(requestName(inner.id)) + " opened here");
-        notes.push_back(DiagnosticNote{it->range, std::string(requestName(it->id)) + " opened here"});
+        notes.push_back(DiagnosticNote{match->range, std::string(requestName(match->id)) + " opened here"});
         report(DiagCode::MismatchedEnd, c.nameRange.valid() ? c.nameRange : c.range,
-               std::string(info.name) + " closes " + std::string(requestName(it->id)) + " but " +
+               std::string(info.name) + " closes " + std::string(requestName(match->id)) + " but " +
                    std::string(requestName(inner.id)) + " is still open",
                std::move(notes));
-        const std::size_t keep = static_cast<std::size_t>(std::distance(it, blocks.rend())) - 1;
+        const std::size_t keep = static_cast<std::size_t>(match - blocks.data());
         finishBlock(blocks[keep], c);
-        blocks.resize(keep);
+        closeBlocksFrom(keep);
     }
 
     static std::string beginName(Block b) {
@@ -511,16 +519,30 @@ struct Validator::Impl {
     }
 
     // ---- parameter lists -----------------------------------------------------------------------
+    /// The index of the first parameter named like params[i], if it comes before i. Past a
+    /// few parameters the names are hashed: a request may carry 10^5 of them.
+    std::optional<std::size_t> earlierParam(const Call& c, std::size_t i) {
+        const std::string_view name = c.params[i].name;
+        const bool hashed = c.params.size() > 16;
+        if (hashed && i == 0) paramIndex.clear();
+        if (name.empty()) return std::nullopt;
+        if (!hashed) {
+            for (std::size_t j = 0; j < i; ++j)
+                if (c.params[j].name == name) return j;
+            return std::nullopt;
+        }
+        const auto [it, fresh] = paramIndex.emplace(name, i);
+        return fresh ? std::nullopt : std::optional<std::size_t>(it->second);
+    }
+    std::unordered_map<std::string_view, std::size_t> paramIndex;   // earlierParam's, for the current request
+
     void checkParams(const Call& c, const RequestInfo& info) {
         for (std::size_t i = 0; i < c.params.size(); ++i) {
             const Param& p = c.params[i];
-            for (std::size_t j = 0; j < i; ++j)
-                if (c.params[j].name == p.name && !p.name.empty()) {
-                    report(DiagCode::DuplicateParameter, at(p, c),
-                           "parameter " + q(p.name) + " given twice; the last value wins",
-                           {DiagnosticNote{at(c.params[j], c), "first given here"}});
-                    break;
-                }
+            if (const auto j = earlierParam(c, i))
+                report(DiagCode::DuplicateParameter, at(p, c),
+                       "parameter " + q(p.name) + " given twice; the last value wins",
+                       {DiagnosticNote{at(c.params[*j], c), "first given here"}});
             switch (p.source) {
             case DeclSource::Malformed: {
                 if (emptyArrayDeclaration(p)) continue;
@@ -1109,7 +1131,7 @@ struct Validator::Impl {
     }
 
     void checkPrimitive(const Call& c) {
-        Counts k;
+        ClassCounts k;
         bool countable = true;
         const Position pos = position(c);
         const std::size_t nP = pos.count();
@@ -1211,43 +1233,33 @@ struct Validator::Impl {
                 range(c, nu <= 0 ? 1 : 3, false, "PatchMesh nu and nv must be > 0");
                 return;
             }
-            auto segments = [&](std::int32_t n, bool periodic, std::int32_t step, std::size_t arg, char dir) -> std::int64_t {
-                if (!bicubic) {
-                    if (n < 2) {
-                        range(c, arg, false, std::string("bilinear PatchMesh n") + dir + " must be >= 2");
-                        return -1;
-                    }
-                    return periodic ? n : n - 1;
-                }
-                if (step <= 0) return -1;
-                if (periodic) {
-                    if (n % step != 0) {
-                        report(DiagCode::BasisStepMismatch, at(c.args[arg], c),
-                               std::string("periodic bicubic PatchMesh n") + dir + " = " + std::to_string(n) +
-                                   " is not a multiple of the " + dir + " basis step " + std::to_string(step));
-                        return -1;
-                    }
-                    return n / step;
-                }
-                if (n < 4 || (n - 4) % step != 0) {
+            // The rule is model's (segmentsAlong); this only explains why n does not fit it.
+            auto segments = [&](std::int32_t n, bool periodic, std::int32_t step, std::size_t arg, char dir) -> std::optional<std::uint64_t> {
+                const auto found = segmentsAlong(n, bicubic, periodic, step);
+                if (found || (bicubic && step <= 0)) return found;
+                if (!bicubic)
+                    range(c, arg, false, std::string("bilinear PatchMesh n") + dir + " must be >= 2");
+                else if (periodic)
+                    report(DiagCode::BasisStepMismatch, at(c.args[arg], c),
+                           std::string("periodic bicubic PatchMesh n") + dir + " = " + std::to_string(n) +
+                               " is not a multiple of the " + dir + " basis step " + std::to_string(step));
+                else
                     report(DiagCode::BasisStepMismatch, at(c.args[arg], c),
                            std::string("bicubic PatchMesh n") + dir + " = " + std::to_string(n) + " does not fit the " + dir +
                                " basis step " + std::to_string(step) + " (needs 4 + k·" + std::to_string(step) + ")");
-                    return -1;
-                }
-                return (n - 4) / step + 1;
+                return std::nullopt;
             };
             const auto su = segments(nu, uper, state.attributes().uStep, 1, 'u');
             const auto sv = segments(nv, vper, state.attributes().vStep, 3, 'v');
-            k.vertex = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
-            if (su < 0 || sv < 0) {
+            k.vertex = static_cast<std::uint64_t>(nu) * static_cast<std::uint64_t>(nv);   // < 2^62
+            if (!su || !sv) {
                 // Only the vertex count is known.
                 checkCounts(c, k, true);
                 return;
             }
-            k.uniform = static_cast<std::size_t>(su * sv);
-            k.varying = k.faceVarying = k.faceVertex =
-                static_cast<std::size_t>((su + (uper ? 0 : 1)) * (sv + (vper ? 0 : 1)));
+            // Each factor is below 2^31 + 1, so the products fit 64 bits.
+            k.uniform = *su * *sv;
+            k.varying = k.faceVarying = k.faceVertex = (*su + (uper ? 0 : 1)) * (*sv + (vper ? 0 : 1));
             break;
         }
         case RequestId::NuPatch: {
@@ -1264,9 +1276,11 @@ struct Validator::Impl {
                 range(c, nu < uo ? 0 : 5, false, "NuPatch needs n >= order >= 1 in both directions");
                 return;
             }
-            k.vertex = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
-            k.uniform = static_cast<std::size_t>(1 + nu - uo) * static_cast<std::size_t>(1 + nv - vo);
-            k.varying = k.faceVarying = k.faceVertex = static_cast<std::size_t>(2 + nu - uo) * static_cast<std::size_t>(2 + nv - vo);
+            // n >= order >= 1 and n < 2^31: every factor and product fits 64 bits.
+            k.vertex = static_cast<std::uint64_t>(nu) * static_cast<std::uint64_t>(nv);
+            k.uniform = static_cast<std::uint64_t>(1 + nu - uo) * static_cast<std::uint64_t>(1 + nv - vo);
+            k.varying = k.faceVarying = k.faceVertex =
+                static_cast<std::uint64_t>(std::int64_t{2} + nu - uo) * static_cast<std::uint64_t>(std::int64_t{2} + nv - vo);
             if (!ok) countable = true;
             break;
         }
@@ -1335,19 +1349,17 @@ struct Validator::Impl {
             std::size_t varying = 0;
             for (std::size_t i = 0; i < nv.size(); ++i) {
                 const std::int32_t n = nv[i];
-                if (!cubic) {
-                    if (n < 2) { range(c, 1, false, "linear curve " + std::to_string(i) + " has " + std::to_string(n) + " vertices; needs 2"); return; }
-                    varying += static_cast<std::size_t>(n);
+                const auto along = varyingAlong(n, cubic, periodic, step);   // model's segment rule
+                if (along) {
+                    varying += *along;   // <= 2^31 entries of < 2^31: fits 64 bits
                     continue;
                 }
+                if (!cubic) { range(c, 1, false, "linear curve " + std::to_string(i) + " has " + std::to_string(n) + " vertices; needs 2"); return; }
                 if (step <= 0) return;
-                if (periodic ? n % step != 0 : (n < 4 || (n - 4) % step != 0)) {
-                    report(DiagCode::BasisStepMismatch, at(c.args[1], c),
-                           "cubic curve " + std::to_string(i) + " has " + std::to_string(n) + " vertices, which does not fit the v basis step " +
-                               std::to_string(step) + (periodic ? " (needs a multiple of it)" : " (needs 4 + k·" + std::to_string(step) + ")"));
-                    return;
-                }
-                varying += static_cast<std::size_t>(periodic ? n / step : (n - 4) / step + 2);
+                report(DiagCode::BasisStepMismatch, at(c.args[1], c),
+                       "cubic curve " + std::to_string(i) + " has " + std::to_string(n) + " vertices, which does not fit the v basis step " +
+                           std::to_string(step) + (periodic ? " (needs a multiple of it)" : " (needs 4 + k·" + std::to_string(step) + ")"));
+                return;
             }
             k.uniform = nv.size();
             k.vertex = sum(nv);
@@ -1371,7 +1383,7 @@ struct Validator::Impl {
 
     bool knots(const Call& c, std::size_t arg, std::int32_t n, std::int32_t order, char dir) {
         const Value& v = c.args[arg];
-        const std::size_t want = static_cast<std::size_t>(std::max(0, n + order));
+        const std::size_t want = static_cast<std::size_t>(std::max<std::int64_t>(0, std::int64_t{n} + order));
         if (v.size() != want) {
             report(DiagCode::KnotVector, at(v, c),
                    std::string(1, dir) + " knot vector has " + std::to_string(v.size()) + " values; n" + dir + " + " + dir +
@@ -1495,7 +1507,7 @@ struct Validator::Impl {
         const auto order = ints(c, 1), n = ints(c, 5);
         std::size_t knots = 0, points = 0;
         for (std::size_t i = 0; i < curves; ++i) {
-            knots += static_cast<std::size_t>(std::max(0, order[i] + n[i]));
+            knots += static_cast<std::size_t>(std::max<std::int64_t>(0, std::int64_t{order[i]} + n[i]));
             points += static_cast<std::size_t>(std::max(0, n[i]));
         }
         if (c.args[2].size() != knots) {
@@ -1560,58 +1572,77 @@ struct Validator::Impl {
                    "stringargs has " + std::to_string(c.args[7].size()) + " values; nargs ask for " + std::to_string(nStrings));
     }
 
-    void checkCounts(const Call& c, const Counts& k, bool vertexOnly) {
+    void checkCounts(const Call& c, const ClassCounts& k, bool vertexOnly) {
         for (const Param& p : c.params) {
-            if (p.source == DeclSource::Unknown || p.source == DeclSource::Malformed) continue;
             if (p.value.type == ValueType::EmptyArray) continue;
-            std::size_t elements = 1;
-            switch (p.spec.storage) {
-            case StorageClass::Constant: elements = 1; break;
-            case StorageClass::Uniform: elements = k.uniform; break;
-            case StorageClass::Varying: elements = k.varying; break;
-            case StorageClass::Vertex: elements = k.vertex; break;
-            case StorageClass::FaceVarying: elements = k.faceVarying; break;
-            case StorageClass::FaceVertex: elements = k.faceVertex; break;
-            }
             if (vertexOnly && p.spec.storage != StorageClass::Vertex) continue;
-            if (p.spec.isArray && p.spec.arraySize == 0) continue;
-            const std::size_t per = p.spec.componentsPerElement(state.colorSamples());
-            const std::size_t want = elements * per, have = p.value.size();
-            if (want == have) continue;
+            const std::optional<ExpectedValues> e = expectedValues(p, k, state.colorSamples());
+            if (!e) continue;   // undeclared (reported as such) or type[] of any length
+            const std::uint64_t have = p.value.size();
+            if (e->total == have) continue;
             // P of an indexed primitive: index-out-of-range already says it is too short,
             // and unreferenced extra vertices are harmless.
             const bool indexedPosition = (p.name == "P" || p.name == "Pw") &&
                                          (c.id == RequestId::PointsPolygons || c.id == RequestId::PointsGeneralPolygons ||
                                           c.id == RequestId::SubdivisionMesh || c.id == RequestId::HierarchicalSubdivisionMesh);
-            if (indexedPosition && have % per == 0) continue;
-            report(have < want ? DiagCode::ValueCountShort : DiagCode::ValueCountLong,
+            if (indexedPosition && e->perElement != 0 && have % e->perElement == 0) continue;
+            const bool shortOf = !e->total || have < *e->total;
+            report(shortOf ? DiagCode::ValueCountShort : DiagCode::ValueCountLong,
                    p.value.range.valid() ? p.value.range : at(p, c),
                    std::string(toString(p.spec.storage)) + " " + q(p.name) + " on " + std::string(c.name()) + " needs " +
-                       std::to_string(elements) + " × " + std::to_string(per) + " = " + std::to_string(want) +
-                       " values, has " + std::to_string(have));
+                       std::to_string(e->elements) + " × " + std::to_string(e->perElement) + " = " +
+                       (e->total ? std::to_string(*e->total) : std::string("more than 2^64")) + " values, has " +
+                       std::to_string(have));
         }
     }
 
     // ---- end of input ------------------------------------------------------------------------
+    /// End-of-input findings of one rule listed one by one before the rest are summed up.
+    static constexpr std::size_t kListed = 8;
+
     void finish() {
         if (finished) return;
         finished = true;
-        for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) {
+        // Innermost first; past a few, one finding for the rest (a file can leave a
+        // thousand blocks open, and a thousand findings would bury everything else).
+        std::size_t listed = 0;
+        for (auto it = blocks.rbegin(); it != blocks.rend(); ++it, ++listed) {
             std::vector<DiagnosticNote> notes;
             if (lastRange.valid() && lastRange != it->range)
                 notes.push_back(DiagnosticNote{lastRange, "input ends after this request"});
+            if (listed == kListed && blocks.size() > kListed + 1) {
+                const OpenBlock& outermost = blocks.front();
+                notes.push_back(DiagnosticNote{outermost.range, "the outermost of them, " +
+                                                                    std::string(requestName(outermost.id)) + ", opened here"});
+                report(DiagCode::UnclosedBlock, it->range,
+                       "this block and the " + std::to_string(blocks.size() - kListed - 1) +
+                           " blocks around it are never closed",
+                       std::move(notes));
+                break;
+            }
             report(DiagCode::UnclosedBlock, it->range,
                    std::string(toString(it->block)) + " block opened here is never closed by " + endName(it->block),
                    std::move(notes));
         }
-        blocks.clear();
+        closeBlocksFrom(0);
         if (fragment.value_or(true)) return;   // declarations in fragments serve their includers
         std::vector<const std::pair<const std::string, Declared>*> unused;
         for (const auto& e : declared)
             if (!e.second.used) unused.push_back(&e);
         std::sort(unused.begin(), unused.end(), [](auto* a, auto* b) { return a->second.at.begin < b->second.at.begin; });
-        for (auto* e : unused)
+        // The first few one by one, then one finding for the rest (generated files can
+        // declare thousands of names).
+        for (std::size_t i = 0; i < unused.size(); ++i) {
+            const auto* e = unused[i];
+            if (i == kListed && unused.size() > kListed + 1) {
+                report(DiagCode::UnusedDeclaration, e->second.at,
+                       q(e->first) + " and " + std::to_string(unused.size() - kListed - 1) +
+                           " more declarations after it are never used",
+                       {DiagnosticNote{unused.back()->second.at, "the last of them, " + q(unused.back()->first) + ", here"}});
+                break;
+            }
             report(DiagCode::UnusedDeclaration, e->second.at, q(e->first) + " is declared but never used");
+        }
     }
 
     static std::string endName(Block b) {
@@ -1666,6 +1697,7 @@ void checkInput(SourceManager& sources, FileId file, DiagnosticSink& out, const 
     forward.to = &validator;
     ParseOptions popts;
     popts.followArchives = options.followArchives;
+    popts.maxBlockDepth = options.maxBlockDepth;
     popts.search = vopts.search;
     parse(sources, file, suppress, diags, popts);
     validator.finish();
