@@ -32,7 +32,7 @@ using rib::render::detail::Mesh;
 using rib::render::detail::Pcg32;
 using rib::render::detail::PrimRef;
 using rib::render::detail::SceneData;
-using rib::render::detail::Vec3;
+using rib::Vec3;
 
 // Thread CPU time: the machine is shared, so wall time measures the other jobs too, and
 // Embree's TBB workers (idle while tracing) must not be charged to either side.
@@ -126,9 +126,9 @@ Rays cameraRays(std::uint64_t count, std::uint64_t seed) {
     r.coherent = true;
     auto side = static_cast<std::uint32_t>(std::max(8.0, std::floor(std::sqrt(static_cast<double>(count)) / 8) * 8));
     const Vec3 eye{0.7, 0.9, 3.4};
-    const Vec3 fwd = rib::render::detail::normalize(-eye);
-    const Vec3 right = rib::render::detail::normalize(rib::render::detail::cross(fwd, Vec3{0, 1, 0}));
-    const Vec3 up = rib::render::detail::cross(right, fwd);
+    const Vec3 fwd = rib::normalize(-eye);
+    const Vec3 right = rib::normalize(rib::cross(fwd, Vec3{0, 1, 0}));
+    const Vec3 up = rib::cross(right, fwd);
     const double tanHalf = std::tan(0.5 * 40 * std::numbers::pi / 180);
     Pcg32 rng(seed, 11);
     for (std::uint32_t ty = 0; ty < side; ty += 8)
@@ -137,7 +137,7 @@ Rays cameraRays(std::uint64_t count, std::uint64_t seed) {
                 for (std::uint32_t x = tx; x < tx + 8; ++x) {
                     const double sx = (2 * (x + rng.uniform()) / side - 1) * tanHalf;
                     const double sy = (1 - 2 * (y + rng.uniform()) / side) * tanHalf;
-                    const Vec3 d = rib::render::detail::normalize(fwd + right * sx + up * sy);
+                    const Vec3 d = rib::normalize(fwd + right * sx + up * sy);
                     r.o.insert(r.o.end(), {static_cast<float>(eye.x), static_cast<float>(eye.y), static_cast<float>(eye.z)});
                     r.d.insert(r.d.end(), {static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z)});
                 }

@@ -1,18 +1,17 @@
 # SPDX-License-Identifier: Apache-2.0
-# The library, one directory per layer. Dependencies point one way:
-#   core <- reader <- model <- check;  core <- write;  core <- import (+geom);  core/model <- render (+geom)
-# core and reader depend on nothing but the standard library, zlib and fast_float.
+# The library, one directory per layer. The layers and their dependencies are described
+# once, in the table of docs/architecture.md; the layering test checks it against this build.
 
 find_package(ZLIB REQUIRED)
 find_package(FastFloat REQUIRED)
 
 add_subdirectory(core)     # librib::core   source buffers, diagnostics, request table, values, handler
 add_subdirectory(reader)   # librib::reader ASCII/binary lexer, parser, lossless document
-add_subdirectory(model)    # librib::model  graphics state: options, attribute/transform stacks, CTM
+add_subdirectory(model)    # librib::model  graphics state, matrix and vector type, transform validity
 add_subdirectory(check)    # librib::check  the validator (ribcheck's rules)
 add_subdirectory(write)    # librib::write  ASCII/binary encoders, formatter
 if(LIBRIB_BUILD_IMPORT OR LIBRIB_BUILD_RENDER)
-  add_subdirectory(geom)   # rib_geom (private): CGAL and OpenMesh live here only
+  add_subdirectory(geom)   # librib::geom   polygon triangulation (CGAL lives here only)
 endif()
 if(LIBRIB_BUILD_IMPORT)
   add_subdirectory(import) # librib::import glTF and OBJ sources
@@ -34,7 +33,7 @@ if(TARGET rib_geom)
 endif()
 if(TARGET rib_import)
   string(APPEND LIBRIB_CONFIG_DEPENDENCIES
-    "find_dependency(TinyGLTF)\nfind_dependency(OpenMesh CONFIG)\nfind_dependency(glm)\n")
+    "find_dependency(TinyGLTF)\nfind_dependency(OpenMesh CONFIG)\n")
 endif()
 if(TARGET rib_render)
   string(APPEND LIBRIB_CONFIG_DEPENDENCIES

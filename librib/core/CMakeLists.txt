@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # librib::core: source buffers, diagnostics, the request table, values and the handler
-# interface. Depends on the standard library and zlib only.
+# interface.
 librib_add_library(rib_core EXPORT_NAME core
   SOURCES
     src/source.cpp

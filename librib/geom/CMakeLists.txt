@@ -3,7 +3,7 @@
 # CGAL::CGAL is linked PRIVATE because it adds -frounding-math to whatever links it.
 find_package(CGAL REQUIRED)
 librib_add_library(rib_geom EXPORT_NAME geom
-  SOURCES src/triangulate.cpp src/matrix.cpp
+  SOURCES src/triangulate.cpp
   PRIVATE_DEPS CGAL::CGAL)
 # CGAL's Compact_container trips GCC 12's -Wnull-dereference inside its own templates.
 target_compile_options(rib_geom PRIVATE -Wno-null-dereference)

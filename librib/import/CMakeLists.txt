@@ -3,7 +3,6 @@
 # src/gltf.cpp, OpenMesh only in src/obj_normals.cpp; heavy headers never reach the public API.
 find_package(TinyGLTF REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
-find_package(glm REQUIRED)
 
 librib_add_library(rib_import EXPORT_NAME import
   SOURCES
@@ -13,7 +12,7 @@ librib_add_library(rib_import EXPORT_NAME import
     src/obj.cpp
     src/obj_normals.cpp
   PUBLIC_DEPS librib::core
-  PRIVATE_DEPS TinyGLTF::TinyGLTF OpenMeshCore OpenMeshTools glm::glm)
+  PRIVATE_DEPS librib::model TinyGLTF::TinyGLTF OpenMeshCore OpenMeshTools)
 # Concave OBJ faces are triangulated with rib_geom (CGAL) when it is built; without it they
 # are written as PointsGeneralPolygons, which is exact too.
 if(TARGET rib_geom)

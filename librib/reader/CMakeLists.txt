@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
 # librib::reader: the ASCII/binary lexer, the streaming parser and the lossless document.
-# Depends on librib::core and (privately) fast_float.
 librib_add_library(rib_reader EXPORT_NAME reader
   SOURCES
     src/lexer.cpp

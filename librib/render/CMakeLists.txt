@@ -7,7 +7,6 @@ find_package(OpenEXR CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 librib_add_library(rib_render EXPORT_NAME render
   SOURCES
-    src/math.cpp
     src/shapes.cpp
     src/bvh.cpp
     src/scene_builder.cpp
@@ -18,4 +17,4 @@ librib_add_library(rib_render EXPORT_NAME render
     src/render.cpp
     src/image_io.cpp
   PUBLIC_DEPS librib::core
-  PRIVATE_DEPS rib_geom PNG::PNG TIFF::TIFF OpenEXR::OpenEXR Threads::Threads)
+  PRIVATE_DEPS librib::model rib_geom PNG::PNG TIFF::TIFF OpenEXR::OpenEXR Threads::Threads)

@@ -6,41 +6,99 @@
 #include <sstream>
 
 #include "rib/handler.hpp"
+#include "rib/model/matrix.hpp"
 #include "rib/model/state.hpp"
 
 using namespace rib;
 
 namespace {
-void near(const std::array<double, 3>& a, double x, double y, double z) {
-    CHECK(a[0] == Approx(x).margin(1e-12));
-    CHECK(a[1] == Approx(y).margin(1e-12));
-    CHECK(a[2] == Approx(z).margin(1e-12));
+void near(const Vec3& a, double x, double y, double z) {
+    CHECK(a.x == Approx(x).margin(1e-12));
+    CHECK(a.y == Approx(y).margin(1e-12));
+    CHECK(a.z == Approx(z).margin(1e-12));
 }
 }  // namespace
 
 TEST_CASE("Matrix4 follows the row-vector convention", "[model]") {
-    near(Matrix4::translate(1, 2, 3).transformPoint(0, 0, 0), 1, 2, 3);
+    near(xformPoint({0, 0, 0}, Matrix4::translate(1, 2, 3)), 1, 2, 3);
     // Rotate 90 about z maps +x to +y and +y to -x (facts §8.4).
-    near(Matrix4::rotate(90, 0, 0, 1).transformPoint(1, 0, 0), 0, 1, 0);
-    near(Matrix4::rotate(90, 0, 0, 1).transformPoint(0, 1, 0), -1, 0, 0);
+    near(xformPoint({1, 0, 0}, Matrix4::rotate(90, 0, 0, 1)), 0, 1, 0);
+    near(xformPoint({0, 1, 0}, Matrix4::rotate(90, 0, 0, 1)), -1, 0, 0);
     // T * S applies T first to a row vector: (1,0,0) -> (2,0,0) -> (4,0,0).
-    near((Matrix4::translate(1, 0, 0) * Matrix4::scale(2, 2, 2)).transformPoint(1, 0, 0), 4, 0, 0);
-    CHECK(Matrix4::scale(2, 3, 4).determinant() == 24);
-    CHECK(Matrix4::scale(1, 0, 1).conditionRatio() == 0);
-    CHECK(Matrix4::rotate(33, 1, 2, 3).conditionRatio() == Approx(1));
+    near(xformPoint({1, 0, 0}, Matrix4::translate(1, 0, 0) * Matrix4::scale(2, 2, 2)), 4, 0, 0);
+    CHECK(determinant(Matrix4::scale(2, 3, 4)) == 24);
+    CHECK(determinant3(Matrix4::scale(2, 3, -4)) == -24);
+    CHECK(conditionRatio(Matrix4::scale(1, 0, 1)) == 0);
+    CHECK(conditionRatio(Matrix4::rotate(33, 1, 2, 3)) == Approx(1));
     const Matrix4 m = Matrix4::translate(1, 2, 3) * Matrix4::rotate(30, 0, 1, 0);
-    const auto inv = m.inverse();
-    REQUIRE(inv);
-    const auto p = m.transformPoint(0.5, -2, 4);
-    near(inv->transformPoint(p[0], p[1], p[2]), 0.5, -2, 4);
-    CHECK_FALSE(Matrix4::scale(1, 0, 1).inverse());
+    Matrix4 inv;
+    REQUIRE(invert(m, inv));
+    near(xformPoint(xformPoint({0.5, -2, 4}, m), inv), 0.5, -2, 4);
+    Matrix4 untouched = Matrix4::translate(7, 0, 0);
+    CHECK_FALSE(invert(Matrix4::scale(1, 0, 1), untouched));
+    CHECK(untouched == Matrix4::translate(7, 0, 0));
     // Perspective 90: f = tan(45) = 1; (x, y, z) -> (x/z, y/z, (z-1)/z).
-    near(Matrix4::perspective(90).transformPoint(2, 4, 2), 1, 2, 0.5);
-    // Skew 45 of +y towards +x on the plane: (0,1,0) -> (1,1,0).
-    near(Matrix4::skew(45, 0, 1, 0, 1, 0, 0).transformPoint(0, 1, 0), 1, 1, 0);
+    near(xformPoint({2, 4, 2}, Matrix4::perspective(90)), 1, 2, 0.5);
+    // Directions ignore the translation; normals take the inverse transpose.
+    near(xformVector({1, 1, 0}, Matrix4::translate(5, 5, 5) * Matrix4::scale(2, 3, 1)), 2, 3, 0);
+    Matrix4 invScale;
+    REQUIRE(invert(Matrix4::scale(2, 1, 1), invScale));
+    near(xformNormal({1, 1, 0}, invScale), 0.5, 1, 0);
     std::ostringstream os;
     os << Matrix4::translate(0.5, 0, 0);
     CHECK(os.str() == "[1 0 0 0 0 1 0 0 0 0 1 0 0.5 0 0 1]");
+    // The 16 floats of a ConcatTransform, in order.
+    const float sixteen[16] = {1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1};
+    // S first, then T: the translation row is not scaled.
+    CHECK(Matrix4::fromFloats(sixteen) == Matrix4::scale(1, 2, 3) * Matrix4::translate(4, 5, 6));
+    CHECK(Matrix4::fromFloats(sixteen) != Matrix4::translate(4, 5, 6) * Matrix4::scale(1, 2, 3));
+}
+
+TEST_CASE("Matrix4::skew turns d1 by the angle towards d2, identity when unreachable", "[model]") {
+    // Skew 45 of +y towards +x on the plane: (0,1,0) -> (1,1,0).
+    near(xformPoint({0, 1, 0}, Matrix4::skew(45, {0, 1, 0}, {1, 0, 0})), 1, 1, 0);
+    // d2 at 45 degrees from d1: d1 turned by 30 degrees points 30 degrees from +y towards +x.
+    const Vec3 turned = xformVector({0, 1, 0}, Matrix4::skew(30, {0, 1, 0}, {1, 1, 0}));
+    CHECK(std::atan2(turned.x, turned.y) * 180 / 3.14159265358979323846 == Approx(30).margin(1e-12));
+    // The angle between the directions (45) and beyond it, or 180 - 45 backwards, are not reachable.
+    CHECK(Matrix4::skew(45, {0, 1, 0}, {1, 1, 0}) == Matrix4::identity());
+    CHECK(Matrix4::skew(-135, {0, 1, 0}, {1, 1, 0}) == Matrix4::identity());
+    CHECK(Matrix4::skew(-134, {0, 1, 0}, {1, 1, 0}) != Matrix4::identity());
+    CHECK(Matrix4::skew(10, {0, 1, 0}, {0, 2, 0}) == Matrix4::identity());   // parallel
+}
+
+TEST_CASE("transformValidity: one threshold on the scale-free condition ratio", "[model]") {
+    using V = TransformValidity;
+    CHECK(transformValidity(Matrix4::identity()) == V::Valid);
+    CHECK(transformValidity(Matrix4::scale(1, 0, 1)) == V::Singular);
+    CHECK(transformValidity(Matrix4::scale(0, 0, 0)) == V::Singular);
+    Matrix4 nan;
+    nan(1, 1) = std::nan("");
+    CHECK(transformValidity(nan) == V::Singular);
+    // The ratio ignores scales along the axes (rows stay orthogonal) and measures how close
+    // the rows come to dependent: a squash along z seen through a 45-degree turn about x has
+    // ratio 2 s (rows (1 0 0), (0 c s s'), (0 -s' c s) with c = s' = 1/sqrt 2).
+    CHECK(conditionRatio(Matrix4::scale(1, 1, 1e-12)) == 1);
+    const auto squash = [](double s) { return Matrix4::rotate(45, 1, 0, 0) * Matrix4::scale(1, 1, s); };
+    CHECK(conditionRatio(squash(1e-6)) == Approx(2e-6).epsilon(1e-9));
+    // The threshold itself: just above and just below kSingularConditionRatio.
+    CHECK(transformValidity(squash(kSingularConditionRatio)) == V::Valid);
+    CHECK(transformValidity(squash(0.25 * kSingularConditionRatio)) == V::NearlySingular);
+    CHECK(transformValidity(squash(0)) == V::Singular);
+    // Scale-free: the ratio of a uniform scale is 1 also where the product of the row norms
+    // under- or overflows a double; the inverse exists while the determinant is a double.
+    for (double s : {1e-120, 1e-30, 1e30, 1e120}) {
+        INFO("scale " << s);
+        CHECK(conditionRatio(Matrix4::scale(s, s, s)) == Approx(1));
+    }
+    CHECK(transformValidity(Matrix4::scale(1e-30, 1e-30, 1e-30)) == V::Valid);
+    CHECK(transformValidity(Matrix4::scale(1e30, 1e30, 1e30)) == V::Valid);
+    // A projective matrix is judged as a whole: swapping z and w leaves the upper 3x3
+    // singular but the map invertible.
+    Matrix4 swapZW;
+    swapZW(2, 2) = 0, swapZW(2, 3) = 1, swapZW(3, 2) = 1, swapZW(3, 3) = 0;
+    CHECK(transformValidity(swapZW) == V::Valid);
+    CHECK(transformValidity(Matrix4::perspective(90)) == V::Valid);
 }
 
 TEST_CASE("GraphicsState starts with the RISpec defaults", "[model]") {
@@ -66,13 +124,13 @@ TEST_CASE("WorldBegin saves the camera transform and resets the CTM", "[model]")
     CallBuilder(RequestId::WorldBegin).emit(s);
     CHECK(s.inWorld());
     CHECK(s.ctm() == Matrix4::identity());
-    near(s.worldToCamera().transformPoint(0, 0, 0), 0, 0, 5);
+    near(xformPoint({0, 0, 0}, s.worldToCamera()), 0, 0, 5);
     REQUIRE(s.cameraToWorld());
-    near(s.cameraToWorld()->transformPoint(0, 0, 0), 0, 0, -5);
+    near(xformPoint({0, 0, 0}, *s.cameraToWorld()), 0, 0, -5);
     REQUIRE(s.coordinateSystem("camera"));
     CHECK(s.options().effectiveScreenWindow()[1] == 2);
     CallBuilder(RequestId::Translate).real(1).real(0).real(0).emit(s);
-    near(s.objectToCamera().transformPoint(0, 0, 0), 1, 0, 5);
+    near(xformPoint({0, 0, 0}, s.objectToCamera()), 1, 0, 5);
     CallBuilder(RequestId::WorldEnd).emit(s);
     CHECK_FALSE(s.inWorld());
 }

@@ -186,11 +186,12 @@ WorldEnd
 
 TEST_CASE("rays aimed exactly at a sphere's centre and silhouette", "[render][extremes]") {
     using namespace rib::render::detail;
+    using rib::Matrix4, rib::Vec3;
     Quadric q;
     q.kind = QuadricKind::Sphere;
     q.p = {1, -1, 1};
     q.thetaMax = 2 * std::numbers::pi;
-    q.toCamera = translateMatrix(0, 0, 5);
+    q.toCamera = Matrix4::translate(0, 0, 5);
     REQUIRE(invert(q.toCamera, q.toObject));
     double t = 0, u = 0, v = 0;
     REQUIRE(intersectQuadric(q, {0, 0, 0}, {0, 0, 1}, 0, 1e38, t, u, v));
@@ -207,6 +208,7 @@ TEST_CASE("rays aimed exactly at a sphere's centre and silhouette", "[render][ex
 
 TEST_CASE("rays aimed exactly at shared triangle edges and vertices never fall through", "[render][extremes]") {
     using namespace rib::render::detail;
+    using rib::Matrix4, rib::Vec3;
     // A fan of 8 triangles around the origin in the plane z = 3.
     std::vector<Vec3> rim;
     for (int k = 0; k < 8; ++k) rim.push_back({std::cos(k * std::numbers::pi / 4), std::sin(k * std::numbers::pi / 4), 3});

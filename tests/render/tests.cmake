@@ -7,7 +7,7 @@ endif()
 if(TARGET render_tests)
   # Kernel tests aim rays at exact edges through the private intersection headers.
   target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/librib/render/src)
-  target_link_libraries(render_tests PRIVATE librib::reader)
+  target_link_libraries(render_tests PRIVATE librib::reader librib::model)
 endif()
 if(TARGET ribrender AND TARGET render_tests)
   set(_rr $<TARGET_FILE:ribrender>)

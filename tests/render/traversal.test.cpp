@@ -13,6 +13,7 @@
 #include "triangle.hpp"
 
 using namespace rib::render::detail;
+using rib::Matrix4, rib::Vec3;
 
 namespace {
 
@@ -52,8 +53,8 @@ void addSphere(SceneData& s, std::vector<PrimRef>& refs, std::vector<Vec3>& lo, 
     q.kind = QuadricKind::Sphere;
     q.p = {r, -r, r, 0, 0, 0, 0};
     q.thetaMax = 2 * std::numbers::pi;
-    q.toCamera = translateMatrix(c.x, c.y, c.z);
-    q.toObject = translateMatrix(-c.x, -c.y, -c.z);
+    q.toCamera = Matrix4::translate(c.x, c.y, c.z);
+    q.toObject = Matrix4::translate(-c.x, -c.y, -c.z);
     Vec3 a, b;
     quadricBound(q, a, b);
     s.quadrics.push_back(q);

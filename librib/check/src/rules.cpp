@@ -145,7 +145,7 @@ constexpr RuleDoc kDocs[] = {
     {D::NonFinite, "values", "A float argument or parameter value is NaN or infinite (for example an exporter's 1e39 overflow).",
      "NaN propagates through every transform and shading computation: black pixels, or a renderer that hangs in its bounding-box code.",
      "Translate 0 1e39 0", "Translate 0 1 0"},
-    {D::SingularTransform, "values", "A Scale, Transform or ConcatTransform is singular (a zero scale, or a matrix with no inverse), or a Skew angle cannot be reached.",
+    {D::SingularTransform, "values", "A Scale, Transform or ConcatTransform is singular or nearly so (a zero scale, a matrix with no inverse, or |det| under 1e-9 of the product of its row norms: the rule ribrender applies to the CTM), or a Skew angle cannot be reached.",
      "Normals and object-space shading need the inverse transform; a singular one gives NaNs or flat, black geometry.",
      "Scale 1 0 1", "Scale 1 0.001 1"},
     {D::DegeneratePolygon, "values", "A Polygon, a PointsPolygons face, or a loop (outline or hole) of a GeneralPolygon or PointsGeneralPolygons face has fewer than three vertices or no area (collinear or coincident points). One finding per primitive: the first bad face or loop, with the number of others in a note.",

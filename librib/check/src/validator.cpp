@@ -16,6 +16,7 @@
 
 #include "rib/check/suppress.hpp"
 #include "rib/declare.hpp"
+#include "rib/model/matrix.hpp"
 
 namespace rib {
 
@@ -844,7 +845,7 @@ struct Validator::Impl {
             break;
         case RequestId::Skew:
             if (hasFloats(c, 0, 7)) {
-                const Matrix4 m = Matrix4::skew(fl(c, 0, 0), fl(c, 0, 1), fl(c, 0, 2), fl(c, 0, 3), fl(c, 0, 4), fl(c, 0, 5), fl(c, 0, 6));
+                const Matrix4 m = Matrix4::skew(fl(c, 0, 0), {fl(c, 0, 1), fl(c, 0, 2), fl(c, 0, 3)}, {fl(c, 0, 4), fl(c, 0, 5), fl(c, 0, 6)});
                 if (fl(c, 0, 0) != 0 && m == Matrix4::identity())
                     report(DiagCode::SingularTransform, at(c.args[0], c),
                            "Skew angle " + num(fl(c, 0, 0)) + " cannot turn the first direction towards the second; the request has no effect");
@@ -881,7 +882,7 @@ struct Validator::Impl {
 
     void singular(const Call& c, const Matrix4& m) {
         if (!m.isFinite()) return;   // non-finite is reported on the values
-        if (m.conditionRatio() < 1e-10)
+        if (transformValidity(m) != TransformValidity::Valid)
             report(DiagCode::SingularTransform, c.args.empty() ? c.range : at(c.args[0], c),
                    std::string(c.name()) + " is singular: it collapses space to a plane, line or point");
     }

@@ -2,57 +2,23 @@
 // Camera block, default lights, shading and matrix helpers shared by the importers.
 #include "common.hpp"
 
-#include "rib/geom/matrix.hpp"
-
 #include <algorithm>
 #include <cmath>
 
 namespace rib::import::detail {
 
-Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
-
-Mat4 multiply(const Mat4& a, const Mat4& b) {
-    Mat4 r{};
-    for (int c = 0; c < 4; ++c)
-        for (int row = 0; row < 4; ++row) {
-            double s = 0;
-            for (int k = 0; k < 4; ++k) s += a[k * 4 + row] * b[c * 4 + k];
-            r[c * 4 + row] = s;
-        }
-    return r;
-}
-
-bool invert(const Mat4& m, Mat4& out) { return geom::invert4x4(m, out); }
-
-std::array<double, 3> transformPoint(const Mat4& m, const std::array<double, 3>& p) {
-    double x = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
-    double y = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
-    double z = m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14];
-    double w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
-    if (w != 0 && w != 1) return {x / w, y / w, z / w};
-    return {x, y, z};
-}
-
-double determinant3(const Mat4& m) {
-    return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) +
-           m[8] * (m[1] * m[6] - m[5] * m[2]);
-}
-
-void Bound::add(const std::array<double, 3>& p) {
-    for (int i = 0; i < 3; ++i) {
-        if (!std::isfinite(p[i])) return;
-    }
+void Bound::add(const Vec3& p) {
+    if (!finite(p)) return;
     for (int i = 0; i < 3; ++i) {
         lo[i] = std::min(lo[i], p[i]);
         hi[i] = std::max(hi[i], p[i]);
     }
 }
 
-void Bound::addTransformed(const Bound& b, const Mat4& m) {
+void Bound::addTransformed(const Bound& b, const Matrix4& m) {
     if (b.empty()) return;
     for (int c = 0; c < 8; ++c)
-        add(transformPoint(m, {(c & 1) ? b.hi[0] : b.lo[0], (c & 2) ? b.hi[1] : b.lo[1],
-                               (c & 4) ? b.hi[2] : b.lo[2]}));
+        add(xformPoint({(c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z}, m));
 }
 
 CameraDesc framingCamera(const Bound& bound, double aspect) {
@@ -75,10 +41,7 @@ CameraDesc framingCamera(const Bound& bound, double aspect) {
     double half = cam.yfov / 2;
     if (cam.aspect < 1) half = std::atan(std::tan(half) * cam.aspect);
     double dist = 1.05 * r / std::sin(half);
-    cam.cameraToWorld = identity();
-    cam.cameraToWorld[12] = c[0];
-    cam.cameraToWorld[13] = c[1];
-    cam.cameraToWorld[14] = c[2] + dist;
+    cam.cameraToWorld = Matrix4::translate(c[0], c[1], c[2] + dist);
     cam.znear = std::max(dist - r * 1.1, dist * 1e-3);
     cam.zfar = (dist + r) * 2;
     return cam;
@@ -86,9 +49,9 @@ CameraDesc framingCamera(const Bound& bound, double aspect) {
 
 namespace {
 float f(double v) { return static_cast<float>(v); }
-std::array<float, 16> toFloats(const Mat4& m) {
+std::array<float, 16> toFloats(const Matrix4& m) {
     std::array<float, 16> a{};
-    for (int i = 0; i < 16; ++i) a[i] = m[i] == 0 ? 0.f : f(m[i]);   // no "-0" in the output
+    for (std::size_t i = 0; i < 16; ++i) a[i] = m.m[i] == 0 ? 0.f : f(m.m[i]);   // no "-0" in the output
     return a;
 }
 }  // namespace
@@ -102,7 +65,7 @@ void emitIdentifier(RequestHandler& out, std::string_view name) {
     b.emit(out);
 }
 
-void emitConcat(RequestHandler& out, const Mat4& m) {
+void emitConcat(RequestHandler& out, const Matrix4& m) {
     auto a = toFloats(m);
     CallBuilder b(RequestId::ConcatTransform);
     b.floats(std::span<const float>(a));
@@ -169,8 +132,8 @@ void emitCamera(RequestHandler& out, const CameraDesc& cam, const ImageOptions& 
         b.real(1.f).real(1.f).real(-1.f);
         b.emit(out);
     }
-    Mat4 worldToCamera;
-    if (!invert(cam.cameraToWorld, worldToCamera)) worldToCamera = identity();
+    Matrix4 worldToCamera;   // the identity when the camera matrix has no inverse
+    invert(cam.cameraToWorld, worldToCamera);
     emitConcat(out, worldToCamera);
 }
 

@@ -13,26 +13,21 @@
 #include "rib/diagnostics.hpp"
 #include "rib/handler.hpp"
 #include "rib/import/common.hpp"
+#include "rib/model/matrix.hpp"
 
 namespace rib::import::detail {
 
-/// A 4x4 matrix in glTF's layout: column-major, column vectors (p' = M p). Its 16 numbers in
-/// order are exactly RIB's row-major, row-vector matrix (p' = p M), so no transpose happens
-/// anywhere when writing ConcatTransform.
-using Mat4 = std::array<double, 16>;
-Mat4 identity();
-Mat4 multiply(const Mat4& a, const Mat4& b);   ///< a * b (b applied first)
-bool invert(const Mat4& m, Mat4& out);
-std::array<double, 3> transformPoint(const Mat4& m, const std::array<double, 3>& p);
-double determinant3(const Mat4& m);
+// Matrices are rib::Matrix4. A glTF matrix (column-major, column vectors, p' = M p) has
+// exactly the 16 numbers of RIB's row-major, row-vector one (p' = p M), so none is ever
+// transposed; glTF's product "parent * child" is RIB's `child * parent`.
 
 struct Bound {
-    std::array<double, 3> lo{1e300, 1e300, 1e300};
-    std::array<double, 3> hi{-1e300, -1e300, -1e300};
-    bool empty() const { return lo[0] > hi[0]; }
-    void add(const std::array<double, 3>& p);
+    Vec3 lo{1e300, 1e300, 1e300};
+    Vec3 hi{-1e300, -1e300, -1e300};
+    bool empty() const { return lo.x > hi.x; }
+    void add(const Vec3& p);
     /// Adds the 8 corners of `b` transformed by `m`.
-    void addTransformed(const Bound& b, const Mat4& m);
+    void addTransformed(const Bound& b, const Matrix4& m);
 };
 
 /// A camera in the source's right-handed convention: the camera looks down its local -Z
@@ -44,7 +39,7 @@ struct CameraDesc {
     double xmag = 1, ymag = 1;          ///< orthographic half extents
     double znear = 0.01;
     double zfar = 0;                    ///< 0 = infinite
-    Mat4 cameraToWorld = identity();
+    Matrix4 cameraToWorld;
     std::string name;
 };
 
@@ -94,7 +89,7 @@ struct LightDesc {
     float intensity = 1.f;            ///< candela (point, spot) or lux (directional), as glTF
     float innerCone = 0.f;            ///< radians
     float outerCone = 0.7853982f;     ///< radians
-    Mat4 lightToWorld = identity();   ///< the light shines down its local -Z
+    Matrix4 lightToWorld;             ///< the light shines down its local -Z
     std::string name;
 };
 void emitLight(RequestHandler& out, const LightDesc& light, ShadingTarget target, int handle);
@@ -102,7 +97,7 @@ void emitLight(RequestHandler& out, const LightDesc& light, ShadingTarget target
 /// Convenience wrappers around CallBuilder for the requests without parameters.
 void emitSimple(RequestHandler& out, RequestId id);
 void emitIdentifier(RequestHandler& out, std::string_view name);
-void emitConcat(RequestHandler& out, const Mat4& m);
+void emitConcat(RequestHandler& out, const Matrix4& m);
 void emitHeader(RequestHandler& out, const ImageOptions& image);
 
 /// A diagnostic at a known position.

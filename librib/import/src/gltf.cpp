@@ -37,7 +37,6 @@ using detail::Bound;
 using detail::CameraDesc;
 using detail::JsonLocator;
 using detail::JsonStep;
-using detail::Mat4;
 using detail::Shading;
 using detail::emitSimple;
 
@@ -267,7 +266,7 @@ public:
 private:
     struct NodeInfo {
         int node;
-        Mat4 world;
+        Matrix4 world;
     };
     struct SceneInfo {
         std::vector<int> roots;
@@ -288,10 +287,10 @@ private:
     // --- pre-pass
     bool checkExtensions();
     bool collectScene(const std::vector<int>& roots, const Path& rootsPath, SceneInfo& info);
-    Mat4 localMatrix(int node) const;
+    Matrix4 localMatrix(int node) const;
     std::string meshKey(int node) const;
     std::vector<double> morphWeights(int node) const;
-    void addMeshBound(int mesh, const std::vector<double>& weights, const Mat4& world, Bound& b);
+    void addMeshBound(int mesh, const std::vector<double>& weights, const Matrix4& world, Bound& b);
 
     // --- data
     struct View {
@@ -317,7 +316,7 @@ private:
     void emitGeometry(const Geometry& g);
     Shading shading(int material, bool vertexColor);
     bool textureTransform(int material, int& texCoord, double t[6]);
-    CameraDesc camera(int camIndex, const Mat4& world);
+    CameraDesc camera(int camIndex, const Matrix4& world);
 
     const tinygltf::Model& m;
     RequestHandler& m_out;
@@ -360,11 +359,11 @@ bool GltfImporter::checkExtensions() {
     return ok;
 }
 
-Mat4 GltfImporter::localMatrix(int node) const {
+Matrix4 GltfImporter::localMatrix(int node) const {
     const auto& n = m.nodes[static_cast<std::size_t>(node)];
-    Mat4 r = detail::identity();
+    Matrix4 r;
     if (n.matrix.size() == 16) {
-        for (int i = 0; i < 16; ++i) r[i] = n.matrix[static_cast<std::size_t>(i)];
+        for (std::size_t i = 0; i < 16; ++i) r.m[i] = n.matrix[i];
         return r;
     }
     // M = T * R * S (glTF 2.0 §5.25)
@@ -378,10 +377,10 @@ Mat4 GltfImporter::localMatrix(int node) const {
                      2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y)};
     // rot is column-major: columns are the images of the axes.
     for (int c = 0; c < 3; ++c)
-        for (int row = 0; row < 3; ++row) r[c * 4 + row] = rot[c * 3 + row] * s[c];
-    r[12] = t[0];
-    r[13] = t[1];
-    r[14] = t[2];
+        for (int row = 0; row < 3; ++row) r(c, row) = rot[c * 3 + row] * s[c];
+    r(3, 0) = t[0];
+    r(3, 1) = t[1];
+    r(3, 2) = t[2];
     return r;
 }
 
@@ -403,7 +402,7 @@ std::string GltfImporter::meshKey(int node) const {
     return key;
 }
 
-void GltfImporter::addMeshBound(int mesh, const std::vector<double>& weights, const Mat4& world,
+void GltfImporter::addMeshBound(int mesh, const std::vector<double>& weights, const Matrix4& world,
                                 Bound& b) {
     const auto& me = m.meshes[static_cast<std::size_t>(mesh)];
     for (const auto& p : me.primitives) {
@@ -442,7 +441,7 @@ bool GltfImporter::collectScene(const std::vector<int>& roots, const Path& roots
     std::vector<char> state(m.nodes.size(), 0);
     struct Frame {
         int node;
-        Mat4 world;
+        Matrix4 world;
         std::size_t next = 0;
     };
     bool ok = true;
@@ -482,8 +481,8 @@ bool GltfImporter::collectScene(const std::vector<int>& roots, const Path& roots
                         // Skinned: in bind pose the joint matrices cancel the inverse bind
                         // matrices, so vertices are already in world space and the node's own
                         // transform is ignored (glTF 2.0 §3.7.3.3).
-                        info.skinned.push_back({f.node, detail::identity()});
-                        addMeshBound(n.mesh, morphWeights(f.node), detail::identity(), info.bound);
+                        info.skinned.push_back({f.node, Matrix4::identity()});
+                        addMeshBound(n.mesh, morphWeights(f.node), Matrix4::identity(), info.bound);
                     } else {
                         ++info.meshKeyUses[meshKey(f.node)];
                         addMeshBound(n.mesh, morphWeights(f.node), f.world, info.bound);
@@ -513,7 +512,7 @@ bool GltfImporter::collectScene(const std::vector<int>& roots, const Path& roots
                 continue;
             }
             state[static_cast<std::size_t>(child)] = 1;
-            Mat4 world = detail::multiply(f.world, localMatrix(child));
+            Matrix4 world = localMatrix(child) * f.world;
             stack.push_back({child, world});
         }
     }
@@ -995,7 +994,7 @@ Shading GltfImporter::shading(int material, bool vertexColor) {
     return s;
 }
 
-CameraDesc GltfImporter::camera(int camIndex, const Mat4& world) {
+CameraDesc GltfImporter::camera(int camIndex, const Matrix4& world) {
     CameraDesc c;
     c.cameraToWorld = world;
     const auto& cam = m.cameras[static_cast<std::size_t>(camIndex)];
@@ -1102,8 +1101,8 @@ void GltfImporter::emitNode(int node, const SceneInfo& info, int depth) {
     const auto& n = m.nodes[static_cast<std::size_t>(node)];
     emitSimple(m_out, RequestId::AttributeBegin);
     detail::emitIdentifier(m_out, n.name.empty() ? "node" + std::to_string(node) : n.name);
-    Mat4 local = localMatrix(node);
-    if (local != detail::identity()) detail::emitConcat(m_out, local);
+    Matrix4 local = localMatrix(node);
+    if (local != Matrix4::identity()) detail::emitConcat(m_out, local);
     if (n.mesh >= 0 && static_cast<std::size_t>(n.mesh) < m.meshes.size() && n.skin < 0) emitMesh(node, n.mesh, info);
     // collectScene has proven the hierarchy a tree; the depth limit only bounds recursion.
     constexpr int kMaxDepth = 4096;
@@ -1134,7 +1133,7 @@ void GltfImporter::emitScene(const SceneInfo& info, int sceneIndex) {
             report(DiagCode::GltfDropped, {"cameras", m_opt.camera},
                    "camera " + std::to_string(m_opt.camera) + " is not placed by any node of scene " +
                        std::to_string(sceneIndex) + "; it is used at the origin");
-            cam = camera(m_opt.camera, detail::identity());
+            cam = camera(m_opt.camera, Matrix4::identity());
             haveCam = true;
         }
     } else {

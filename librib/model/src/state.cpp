@@ -4,194 +4,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <numbers>
-#include <ostream>
 
 namespace rib {
-
-// ---- Matrix4 ---------------------------------------------------------------------------
-
-Matrix4 Matrix4::fromFloats(const float* v) {
-    Matrix4 r;
-    for (std::size_t i = 0; i < 16; ++i) r.m[i] = static_cast<double>(v[i]);
-    return r;
-}
-
-Matrix4 Matrix4::translate(double dx, double dy, double dz) {
-    Matrix4 r;
-    r(3, 0) = dx;
-    r(3, 1) = dy;
-    r(3, 2) = dz;
-    return r;
-}
-
-Matrix4 Matrix4::scale(double sx, double sy, double sz) {
-    Matrix4 r;
-    r(0, 0) = sx;
-    r(1, 1) = sy;
-    r(2, 2) = sz;
-    return r;
-}
-
-Matrix4 Matrix4::rotate(double degrees, double ax, double ay, double az) {
-    const double len = std::sqrt(ax * ax + ay * ay + az * az);
-    if (!(len > 0)) return {};
-    ax /= len;
-    ay /= len;
-    az /= len;
-    const double a = degrees * std::numbers::pi / 180.0;
-    const double c = std::cos(a), s = std::sin(a), t = 1 - c;
-    Matrix4 r;
-    r(0, 0) = t * ax * ax + c;
-    r(0, 1) = t * ax * ay + s * az;
-    r(0, 2) = t * ax * az - s * ay;
-    r(1, 0) = t * ax * ay - s * az;
-    r(1, 1) = t * ay * ay + c;
-    r(1, 2) = t * ay * az + s * ax;
-    r(2, 0) = t * ax * az + s * ay;
-    r(2, 1) = t * ay * az - s * ax;
-    r(2, 2) = t * az * az + c;
-    return r;
-}
-
-Matrix4 Matrix4::skew(double degrees, double d1x, double d1y, double d1z, double d2x, double d2y,
-                      double d2z) {
-    // Shear p' = p + k (p.b) a, with a = unit d2 and b = unit part of d1 orthogonal to a;
-    // k turns d1 (at angle alpha from a) to alpha - theta.
-    const double l2 = std::sqrt(d2x * d2x + d2y * d2y + d2z * d2z);
-    const double l1 = std::sqrt(d1x * d1x + d1y * d1y + d1z * d1z);
-    if (!(l1 > 0) || !(l2 > 0)) return {};
-    const double a[3] = {d2x / l2, d2y / l2, d2z / l2};
-    const double u[3] = {d1x / l1, d1y / l1, d1z / l1};
-    const double par = u[0] * a[0] + u[1] * a[1] + u[2] * a[2];
-    double b[3] = {u[0] - par * a[0], u[1] - par * a[1], u[2] - par * a[2]};
-    const double perp = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
-    if (!(perp > 1e-12)) return {};
-    for (double& x : b) x /= perp;
-    const double alpha = std::atan2(perp, par);
-    const double target = alpha - degrees * std::numbers::pi / 180.0;
-    if (!(target > 0) || !(target < std::numbers::pi)) return {};
-    const double k = std::cos(target) / std::sin(target) - par / perp;
-    Matrix4 r;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) r(i, j) += k * b[i] * a[j];
-    return r;
-}
-
-Matrix4 Matrix4::perspective(double fovDegrees) {
-    const double f = std::tan(fovDegrees * std::numbers::pi / 360.0);
-    Matrix4 r;
-    r(2, 2) = f;
-    r(2, 3) = f;
-    r(3, 2) = -f;
-    r(3, 3) = 0;
-    return r;
-}
-
-Matrix4 Matrix4::operator*(const Matrix4& o) const {
-    Matrix4 r;
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-            double s = 0;
-            for (int k = 0; k < 4; ++k) s += (*this)(i, k) * o(k, j);
-            r(i, j) = s;
-        }
-    return r;
-}
-
-double Matrix4::determinant() const {
-    const auto& a = m;
-    const double s0 = a[0] * a[5] - a[4] * a[1], s1 = a[0] * a[6] - a[4] * a[2];
-    const double s2 = a[0] * a[7] - a[4] * a[3], s3 = a[1] * a[6] - a[5] * a[2];
-    const double s4 = a[1] * a[7] - a[5] * a[3], s5 = a[2] * a[7] - a[6] * a[3];
-    const double c5 = a[10] * a[15] - a[14] * a[11], c4 = a[9] * a[15] - a[13] * a[11];
-    const double c3 = a[9] * a[14] - a[13] * a[10], c2 = a[8] * a[15] - a[12] * a[11];
-    const double c1 = a[8] * a[14] - a[12] * a[10], c0 = a[8] * a[13] - a[12] * a[9];
-    return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
-}
-
-std::optional<Matrix4> Matrix4::inverse() const {
-    // Gauss-Jordan with partial pivoting.
-    double a[4][8];
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-            a[i][j] = (*this)(i, j);
-            a[i][j + 4] = i == j ? 1 : 0;
-        }
-    for (int col = 0; col < 4; ++col) {
-        int pivot = col;
-        for (int r = col + 1; r < 4; ++r)
-            if (std::fabs(a[r][col]) > std::fabs(a[pivot][col])) pivot = r;
-        if (!(std::fabs(a[pivot][col]) > 1e-300)) return std::nullopt;
-        if (pivot != col)
-            for (int j = 0; j < 8; ++j) std::swap(a[pivot][j], a[col][j]);
-        const double p = a[col][col];
-        for (int j = 0; j < 8; ++j) a[col][j] /= p;
-        for (int r = 0; r < 4; ++r) {
-            if (r == col) continue;
-            const double f = a[r][col];
-            if (f == 0) continue;
-            for (int j = 0; j < 8; ++j) a[r][j] -= f * a[col][j];
-        }
-    }
-    Matrix4 r;
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) r(i, j) = a[i][j + 4];
-    if (!r.isFinite()) return std::nullopt;
-    return r;
-}
-
-bool Matrix4::isFinite() const {
-    for (double v : m)
-        if (!std::isfinite(v)) return false;
-    return true;
-}
-
-bool Matrix4::isAffine() const {
-    return m[3] == 0 && m[7] == 0 && m[11] == 0 && m[15] == 1;
-}
-
-double Matrix4::conditionRatio() const {
-    const int n = isAffine() ? 3 : 4;
-    double bound = 1;
-    for (int i = 0; i < n; ++i) {
-        double s = 0;
-        for (int j = 0; j < n; ++j) s += (*this)(i, j) * (*this)(i, j);
-        bound *= std::sqrt(s);
-    }
-    if (!(bound > 0)) return 0;
-    double det;
-    if (n == 3) {
-        const auto& a = *this;
-        det = a(0, 0) * (a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1)) -
-              a(0, 1) * (a(1, 0) * a(2, 2) - a(1, 2) * a(2, 0)) +
-              a(0, 2) * (a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0));
-    } else {
-        det = determinant();
-    }
-    return std::fabs(det) / bound;
-}
-
-std::array<double, 3> Matrix4::transformPoint(double x, double y, double z) const {
-    const auto& a = *this;
-    const double rx = x * a(0, 0) + y * a(1, 0) + z * a(2, 0) + a(3, 0);
-    const double ry = x * a(0, 1) + y * a(1, 1) + z * a(2, 1) + a(3, 1);
-    const double rz = x * a(0, 2) + y * a(1, 2) + z * a(2, 2) + a(3, 2);
-    const double rw = x * a(0, 3) + y * a(1, 3) + z * a(2, 3) + a(3, 3);
-    if (rw != 1 && rw != 0) return {rx / rw, ry / rw, rz / rw};
-    return {rx, ry, rz};
-}
-
-std::ostream& operator<<(std::ostream& os, const Matrix4& mat) {
-    os << '[';
-    for (std::size_t i = 0; i < 16; ++i) {
-        char buf[32];
-        auto res = std::to_chars(buf, buf + sizeof buf, mat.m[i]);
-        if (i) os << ' ';
-        os << std::string_view(buf, static_cast<std::size_t>(res.ptr - buf));
-    }
-    return os << ']';
-}
 
 std::string_view toString(Orientation o) {
     switch (o) {
@@ -308,6 +122,10 @@ std::string_view s(const Call& c, std::size_t arg) {
 bool has(const Call& c, std::size_t arg, std::size_t count) {
     return arg < c.args.size() && c.args[arg].size() >= count && !c.args[arg].isString();
 }
+// A matrix is read from the floats themselves (has() also counts integers).
+bool hasFloats(const Call& c, std::size_t arg, std::size_t count) {
+    return arg < c.args.size() && c.args[arg].floats.size() >= count;
+}
 int basisStep(std::string_view name, int given) {
     (void)name;
     return given;
@@ -342,7 +160,8 @@ void GraphicsState::apply(const Call& c) {
         ++m_worldSerial;
         m_scopes.push_back(++m_scopeSerial);
         m_worldToCamera = ctm();
-        m_cameraToWorld = m_worldToCamera.inverse();
+        if (Matrix4 inverse; invert(m_worldToCamera, inverse)) m_cameraToWorld = inverse;
+        else m_cameraToWorld.reset();
         m_coordinateSystems["camera"] = m_cameraToWorld.value_or(Matrix4{});
         m_coordinateSystems["world"] = Matrix4{};
         push(Saved::Attributes, Block::World);
@@ -547,10 +366,10 @@ void GraphicsState::apply(const Call& c) {
         m_transforms.back() = Matrix4{};
         break;
     case RequestId::Transform:
-        if (has(c, 0, 16)) m_transforms.back() = Matrix4::fromFloats(c.args[0].floats.data());
+        if (hasFloats(c, 0, 16)) m_transforms.back() = Matrix4::fromFloats(c.args[0].floats.data());
         break;
     case RequestId::ConcatTransform:
-        if (has(c, 0, 16) && c.args[0].floats.size() >= 16) transform(Matrix4::fromFloats(c.args[0].floats.data()));
+        if (hasFloats(c, 0, 16)) transform(Matrix4::fromFloats(c.args[0].floats.data()));
         break;
     case RequestId::Perspective:
         if (has(c, 0, 1)) transform(Matrix4::perspective(f(c, 0)));
@@ -566,8 +385,8 @@ void GraphicsState::apply(const Call& c) {
         break;
     case RequestId::Skew:
         if (has(c, 0, 7))
-            transform(Matrix4::skew(f(c, 0, 0), f(c, 0, 1), f(c, 0, 2), f(c, 0, 3), f(c, 0, 4),
-                                    f(c, 0, 5), f(c, 0, 6)));
+            transform(Matrix4::skew(f(c, 0, 0), {f(c, 0, 1), f(c, 0, 2), f(c, 0, 3)},
+                                    {f(c, 0, 4), f(c, 0, 5), f(c, 0, 6)}));
         break;
     case RequestId::CoordinateSystem:
     case RequestId::ScopedCoordinateSystem:

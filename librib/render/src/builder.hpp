@@ -49,15 +49,15 @@ struct Impl {
 
     // Attribute and transform state.
     Attributes attr;
-    Mat4 ctm;
+    Matrix4 ctm;
     struct Saved {
         bool attributes;
         Attributes attr;
-        Mat4 ctm;
+        Matrix4 ctm;
     };
     std::vector<Saved> stack;
-    Mat4 worldToCamera;
-    std::map<std::string, Mat4> coordSystems;
+    Matrix4 worldToCamera;
+    std::map<std::string, Matrix4> coordSystems;
 
     // The scene being built.
     std::shared_ptr<SceneData> data;
@@ -65,7 +65,7 @@ struct Impl {
     std::vector<PrimRef> refs;
     std::vector<Vec3> rlo, rhi;
     std::map<std::string, std::uint32_t> lightHandles;
-    std::vector<std::pair<std::unique_ptr<StoredCall>, Mat4>> pendingLights;   ///< before WorldBegin
+    std::vector<std::pair<std::unique_ptr<StoredCall>, Matrix4>> pendingLights;   ///< before WorldBegin
     std::map<std::string, int> textureIndex;
     bool materialCacheValid = false;
     double sceneShadingRate = 1;
@@ -107,11 +107,11 @@ struct Impl {
     void addPrim(PrimRef ref, const Vec3& lo, const Vec3& hi);
     bool currentLeftHanded() const;
     double orientationSign() const;
-    bool checkTransform(const Call& c);
-    static bool quadricInverse(const Mat4& m, Mat4& inv);
+    void warnIfSingularTransform(const Call& c);
+    static bool quadricInverse(const Matrix4& m, Matrix4& inv);
     bool allFinite(const Call& c);
     bool nonFinite(const Call& c, const std::string& where);
-    void concat(const Call& c, const Mat4& m);
+    void concat(const Call& c, const Matrix4& m);
 
     std::optional<PrimVar> primvar(const Call& c, std::string_view name, std::uint32_t components,
                                    const ClassCounts& counts);

@@ -48,12 +48,6 @@ bool finiteAll(const std::vector<float>& v) {
     return std::all_of(v.begin(), v.end(), [](float f) { return std::isfinite(f); });
 }
 
-Mat4 matrixOf(const std::vector<float>& f) {
-    Mat4 m;
-    for (std::size_t i = 0; i < 16 && i < f.size(); ++i) m.m[i] = f[i];
-    return m;
-}
-
 }  // namespace
 
 void Impl::unsupported(const Call& c, const std::string& what) {
@@ -61,7 +55,7 @@ void Impl::unsupported(const Call& c, const std::string& what) {
          what + " is not modelled by the renderer; ignored", "");
 }
 
-void Impl::concat(const Call& c, const Mat4& m) {
+void Impl::concat(const Call& c, const Matrix4& m) {
     for (double v : m.m)
         if (!std::isfinite(v)) {
             diags.report(DiagCode::RenderNonFiniteInput, c.range,
@@ -121,7 +115,7 @@ void Impl::request(const Call& c) {
         sawWorld = true;
         stack.push_back({true, attr, ctm});
         beginWorld();
-        ctm = Mat4::identity() * worldToCamera;
+        ctm = Matrix4::identity() * worldToCamera;
         return;
     case RequestId::WorldEnd:
         endWorld();
@@ -226,7 +220,7 @@ void Impl::request(const Call& c) {
         }
         // Transformations before Projection belong to the camera->screen side (AQ); the
         // CTM restarts so they do not leak into the world->camera transform.
-        ctm = Mat4::identity();
+        ctm = Matrix4::identity();
         return;
     }
     case RequestId::Clipping: {
@@ -393,30 +387,30 @@ void Impl::request(const Call& c) {
     case RequestId::ScopedCoordinateSystem: coordSystems[std::string(argString(c, 0))] = ctm; return;
 
     // --- transformations
-    case RequestId::Identity: ctm = world ? worldToCamera : Mat4::identity(); return;
+    case RequestId::Identity: ctm = world ? worldToCamera : Matrix4::identity(); return;
     case RequestId::Transform: {
         auto f = argFloats(c, 0);
         if (f.size() != 16 || !finiteAll(f)) {
             diags.report(DiagCode::RenderNonFiniteInput, c.range, "Transform needs 16 finite values; ignored");
             return;
         }
-        ctm = world ? matrixOf(f) * worldToCamera : matrixOf(f);
+        ctm = world ? Matrix4::fromFloats(f.data()) * worldToCamera : Matrix4::fromFloats(f.data());
         return;
     }
     case RequestId::ConcatTransform: {
         auto f = argFloats(c, 0);
-        if (f.size() == 16) concat(c, matrixOf(f));
+        if (f.size() == 16) concat(c, Matrix4::fromFloats(f.data()));
         return;
     }
-    case RequestId::Perspective: concat(c, perspectiveMatrix(argFloat(c, 0, 90))); return;
-    case RequestId::Translate: concat(c, translateMatrix(argFloat(c, 0), argFloat(c, 1), argFloat(c, 2))); return;
+    case RequestId::Perspective: concat(c, Matrix4::perspective(argFloat(c, 0, 90))); return;
+    case RequestId::Translate: concat(c, Matrix4::translate(argFloat(c, 0), argFloat(c, 1), argFloat(c, 2))); return;
     case RequestId::Rotate:
-        concat(c, rotateMatrix(argFloat(c, 0), argFloat(c, 1), argFloat(c, 2), argFloat(c, 3)));
+        concat(c, Matrix4::rotate(argFloat(c, 0), argFloat(c, 1), argFloat(c, 2), argFloat(c, 3)));
         return;
-    case RequestId::Scale: concat(c, scaleMatrix(argFloat(c, 0, 1), argFloat(c, 1, 1), argFloat(c, 2, 1))); return;
+    case RequestId::Scale: concat(c, Matrix4::scale(argFloat(c, 0, 1), argFloat(c, 1, 1), argFloat(c, 2, 1))); return;
     case RequestId::Skew: {
         auto f = argFloats(c, 0);
-        if (f.size() == 7) concat(c, skewMatrix(f[0], {f[1], f[2], f[3]}, {f[4], f[5], f[6]}));
+        if (f.size() == 7) concat(c, Matrix4::skew(f[0], {f[1], f[2], f[3]}, {f[4], f[5], f[6]}));
         return;
     }
     case RequestId::CoordSysTransform: {

@@ -2,6 +2,7 @@
 // SceneBuilder: graphics state (options, attribute and transform stacks, camera) and the
 // conversion of every supported request into camera-space render primitives.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -185,7 +186,7 @@ void Impl::beginWorld() {
     inWorld = true;
     worldToCamera = ctm;
     for (int i = 0; i < 16; ++i) cam.worldToCamera[static_cast<std::size_t>(i)] = ctm.m[static_cast<std::size_t>(i)];
-    coordSystems["camera"] = Mat4::identity();
+    coordSystems["camera"] = Matrix4::identity();
     coordSystems["world"] = ctm;
     data = std::make_shared<SceneData>();
     stats = {};
@@ -199,7 +200,7 @@ void Impl::beginWorld() {
     sceneShadingRate = attr.shadingRate;
     firstPrimitive = true;
     // Lights given before WorldBegin, in the space current when they were given.
-    const Mat4 saved = ctm;
+    const Matrix4 saved = ctm;
     for (auto& [call, at] : pendingLights) {
         ctm = at;
         lightSource(call->call(), call->id == RequestId::Light);
@@ -253,38 +254,39 @@ bool Impl::currentLeftHanded() const { return determinant3(ctm) > 0; }
 // not turn a surface inside out: only Orientation "inside" / ReverseOrientation do.
 double Impl::orientationSign() const { return attr.outside ? 1.0 : -1.0; }
 
-// Checks the CTM for a primitive: singular -> skip; near-singular -> one warning, render.
-bool Impl::checkTransform(const Call& c) {
-    Mat4 inv;
-    if (!invert(ctm, inv)) {
-        if (!warnedNearSingular) {
-            warnedNearSingular = true;
-            diags.report(DiagCode::RenderSingularTransform, c.range,
-                         "the current transformation is singular; " + std::string(c.name()) +
-                             " is rendered as its flattened limit");
-        }
-        return true;
+// Warns once per scene about a CTM that model's transformValidity (ribcheck's rule) calls
+// singular or nearly so. The primitive is rendered all the same: quadricInverse and the
+// flattened tessellation give the limit of the nearly squashed surfaces.
+void Impl::warnIfSingularTransform(const Call& c) {
+    if (warnedNearSingular) return;
+    switch (transformValidity(ctm)) {
+    case TransformValidity::Valid: return;
+    case TransformValidity::Singular:
+        diags.report(DiagCode::RenderSingularTransform, c.range,
+                     "the current transformation is singular; " + std::string(c.name()) +
+                         " is rendered as its flattened limit");
+        break;
+    case TransformValidity::NearlySingular: {
+        char ratio[32];
+        const auto end = std::to_chars(ratio, ratio + sizeof ratio, conditionRatio(ctm)).ptr;
+        diags.report(DiagCode::RenderNearSingularTransform, c.range,
+                     "the current transformation is nearly singular (|det| / row norms = " +
+                         std::string(ratio, end) + "); the surface is rendered flattened");
+        break;
     }
-    const double cond = conditioning3(ctm);
-    if (cond < 1e-9 && !warnedNearSingular) {
-        warnedNearSingular = true;
-        std::ostringstream os;
-        os << "the current transformation is nearly singular (|det| / row norms = " << cond
-           << "); the surface is rendered flattened";
-        diags.report(DiagCode::RenderNearSingularTransform, c.range, os.str());
     }
-    return true;
+    warnedNearSingular = true;
 }
 
 // The inverse used to intersect quadrics; a singular matrix is regularised by a relative
 // 1e-12 on its diagonal, so a surface squashed to zero thickness renders as the limit of
 // the nearly squashed ones (continuously) instead of vanishing.
-bool Impl::quadricInverse(const Mat4& m, Mat4& inv) {
+bool Impl::quadricInverse(const Matrix4& m, Matrix4& inv) {
     if (invert(m, inv)) return true;
     double scale = 0;
     for (int r = 0; r < 3; ++r) scale = std::max(scale, std::hypot(m(r, 0), m(r, 1), m(r, 2)));
     if (!(scale > 0) || !std::isfinite(scale)) return false;
-    Mat4 reg = m;
+    Matrix4 reg = m;
     for (int k = 0; k < 3; ++k) reg(k, k) += 1e-12 * scale;
     return invert(reg, inv);
 }
@@ -364,7 +366,8 @@ void Impl::cornerColors(const Call& c, const ClassCounts& counts, CornerColor& C
 // ---- Geometry: quadrics ------------------------------------------------------------------
 
 void Impl::quadric(const Call& c, QuadricKind kind) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const std::span<const float> a = c.args.empty() ? std::span<const float>{} : c.args[0].floats;
     Quadric q;
     q.kind = kind;
@@ -455,7 +458,8 @@ void Impl::quadricAsMesh(const Call& c, const Quadric& q) {
 
 void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::span<const std::int32_t> nverts,
                     std::span<const std::int32_t> verts, bool general) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const Param* P = c.param("P");
     std::size_t nvertex = 0;
     if (!P || P->value.floats.size() < 3) {
@@ -501,7 +505,7 @@ void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::sp
     m.constOs = attr.opacity;
     const double det = determinant3(ctm);
     m.flip = (orientationSign() < 0) != (det < 0);   // camera-space P: det < 0 reverses the cross product
-    Mat4 inv;
+    Matrix4 inv;
     invert(ctm, inv);
     const std::size_t nOut = perCorner ? verts.size() : nvertex;
     auto vertexOf = [&](std::size_t outIndex) { return perCorner ? static_cast<std::size_t>(verts[outIndex]) : outIndex; };

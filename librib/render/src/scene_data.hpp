@@ -62,7 +62,7 @@ struct Quadric {
     QuadricKind kind = QuadricKind::Sphere;
     std::array<double, 7> p{};   ///< the request's numbers; angles in radians
     double thetaMax = 0;         ///< radians, signed
-    Mat4 toCamera, toObject;
+    Matrix4 toCamera, toObject;
     double normalSign = 1;       ///< orients the implicit gradient like dPdu x dPdv, times orientation
     std::uint32_t material = 0;
     bool twoSided = true;

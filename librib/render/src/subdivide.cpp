@@ -154,7 +154,8 @@ CcMesh subdivideOnce(const CcMesh& m, bool interpolateBoundary) {
 }  // namespace
 
 void Impl::subdivisionMesh(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const std::string_view scheme = c.args.empty() || c.args[0].strings.empty() ? std::string_view{} : c.args[0].strings[0];
     if (scheme != "catmull-clark")
         note("SubdivisionMesh " + std::string(scheme), c.range, DiagCode::RenderUnsupportedFeature,

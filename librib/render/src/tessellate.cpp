@@ -138,7 +138,8 @@ static void tessellatePatch(Impl& b, const Call& c, std::span<const float> P, co
 }
 
 void Impl::patch(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const std::string_view type = strOf(c, 0);
     const bool bicubic = type == "bicubic";
     if (!bicubic && type != "bilinear") return badCounts(c, "unknown patch type \"" + std::string(type) + "\"");
@@ -160,7 +161,8 @@ void Impl::patch(const Call& c) {
 }
 
 void Impl::patchMesh(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const std::string_view type = strOf(c, 0);
     const bool bicubic = type == "bicubic";
     if (!bicubic && type != "bilinear") return badCounts(c, "unknown patch type \"" + std::string(type) + "\"");
@@ -242,7 +244,8 @@ int nurbsBasis(const std::vector<double>& knot, int n, int order, double t, doub
 }  // namespace
 
 void Impl::nuPatch(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const int nu = intOf(c, 0), uorder = intOf(c, 1), nv = intOf(c, 5), vorder = intOf(c, 6);
     const auto uknot = floatsOf(c, 2), vknot = floatsOf(c, 7);
     double umin = floatOf(c, 3), umax = floatOf(c, 4), vmin = floatOf(c, 8), vmax = floatOf(c, 9);
@@ -321,7 +324,8 @@ void Impl::nuPatch(const Call& c) {
 // ---- Points and curves -----------------------------------------------------------------
 
 void Impl::points(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const Param* P = c.param("P");
     if (!P || P->value.floats.size() < 3) return badCounts(c, "needs \"P\"");
     const std::size_t n = P->value.floats.size() / 3;
@@ -332,7 +336,7 @@ void Impl::points(const Call& c) {
     auto Cs = primvar(c, "Cs", 3, counts), Os = primvar(c, "Os", 3, counts);
     const std::uint32_t material = currentMaterial();
     const double sign = orientationSign();
-    const Mat4 base = ctm;
+    const Matrix4 base = ctm;
     // Each point is a sphere of diameter width: the silhouette of RenderMan's round points.
     for (std::size_t i = 0; i < n; ++i) {
         const double w = width ? width->values[width->storage == StorageClass::Constant ? 0 : i] : constantWidth;
@@ -341,7 +345,7 @@ void Impl::points(const Call& c) {
         q.kind = QuadricKind::Sphere;
         q.p = {w / 2, -w / 2, w / 2};
         q.thetaMax = 2 * std::numbers::pi;
-        q.toCamera = translateMatrix(P->value.floats[i * 3], P->value.floats[i * 3 + 1], P->value.floats[i * 3 + 2]) * base;
+        q.toCamera = Matrix4::translate(P->value.floats[i * 3], P->value.floats[i * 3 + 1], P->value.floats[i * 3 + 2]) * base;
         if (!quadricInverse(q.toCamera, q.toObject)) continue;
         q.Cs.c.fill(Cs ? pvColor(*Cs, Cs->storage == StorageClass::Constant || Cs->storage == StorageClass::Uniform ? 0 : i) : attr.color);
         q.Os.c.fill(Os ? pvColor(*Os, Os->storage == StorageClass::Constant || Os->storage == StorageClass::Uniform ? 0 : i) : attr.opacity);
@@ -364,7 +368,8 @@ void Impl::points(const Call& c) {
 }
 
 void Impl::curves(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const bool cubic = strOf(c, 0) == "cubic";
     if (!cubic && strOf(c, 0) != "linear") return badCounts(c, "type must be \"linear\" or \"cubic\"");
     const auto nverts = intsOf(c, 1);

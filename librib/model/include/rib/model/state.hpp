@@ -8,12 +8,11 @@
 // the state unchanged).
 //
 // Conventions (§8.4): points are row vectors, p' = p · M; every transformation request
-// pre-multiplies, CTM = T · CTM; Matrix4 is row-major with the translation in m[3][0..2].
+// pre-multiplies, CTM = T · CTM (rib/model/matrix.hpp).
 #pragma once
 
 #include <array>
 #include <cstdint>
-#include <iosfwd>
 #include <map>
 #include <optional>
 #include <set>
@@ -23,43 +22,9 @@
 
 #include "rib/declare.hpp"
 #include "rib/handler.hpp"
+#include "rib/model/matrix.hpp"
 
 namespace rib {
-
-/// A 4x4 double matrix, row-major, row-vector convention.
-struct Matrix4 {
-    std::array<double, 16> m{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-
-    static Matrix4 identity() { return {}; }
-    static Matrix4 fromFloats(const float* sixteen);
-    static Matrix4 translate(double dx, double dy, double dz);
-    static Matrix4 scale(double sx, double sy, double sz);
-    /// Rotation by `degrees` about the axis (ax, ay, az) (normalised here).
-    static Matrix4 rotate(double degrees, double ax, double ay, double az);
-    /// RiSkew: shears so that direction d1 turns by `degrees` towards d2; identity when the
-    /// angle is not reachable.
-    static Matrix4 skew(double degrees, double d1x, double d1y, double d1z, double d2x,
-                        double d2y, double d2z);
-    /// RiPerspective(fov): [1 0 0 0][0 1 0 0][0 0 f f][0 0 -f 0], f = tan(fov/2).
-    static Matrix4 perspective(double fovDegrees);
-
-    double operator()(int row, int col) const { return m[static_cast<std::size_t>(row * 4 + col)]; }
-    double& operator()(int row, int col) { return m[static_cast<std::size_t>(row * 4 + col)]; }
-    /// this · rhs
-    Matrix4 operator*(const Matrix4& rhs) const;
-    double determinant() const;
-    /// nullopt if singular.
-    std::optional<Matrix4> inverse() const;
-    bool isFinite() const;
-    bool isAffine() const;   ///< last column is (0, 0, 0, 1)
-    /// |det| divided by the product of the row norms (Hadamard's bound) of the upper 3x3
-    /// (affine) or the whole matrix: 0 for singular, 1 for orthogonal. Scale-invariant.
-    double conditionRatio() const;
-    /// p · M for a point (w = 1), with the homogeneous divide.
-    std::array<double, 3> transformPoint(double x, double y, double z) const;
-    friend bool operator==(const Matrix4&, const Matrix4&) = default;
-};
-std::ostream& operator<<(std::ostream&, const Matrix4&);
 
 enum class Orientation : std::uint8_t { Outside, Inside, LeftHanded, RightHanded };
 std::string_view toString(Orientation);
