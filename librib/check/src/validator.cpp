@@ -853,15 +853,15 @@ struct Validator::Impl {
             break;
         // references
         case RequestId::ReadArchive:
-            reference(c, 0, str(c, 0), "archive");
+            reference(c, 0, str(c, 0));
             break;
         case RequestId::Procedural: {
             const std::string_view type = str(c, 0);
             enumArg(c, 0, kProcedurals, false, "procedural");
             if (type == "RunProgram" || type == "DynamicLoad") {
-                unsafe(c, at(c.args[0], c), type, c.args.size() > 1 && !c.args[1].strings.empty() ? c.args[1].strings[0] : std::string_view{});
+                unsafe(at(c.args[0], c), type, c.args.size() > 1 && !c.args[1].strings.empty() ? c.args[1].strings[0] : std::string_view{});
             } else if (type == "DelayedReadArchive" && c.args.size() > 1 && !c.args[1].strings.empty()) {
-                reference(c, 1, c.args[1].strings[0], "archive");
+                reference(c, 1, c.args[1].strings[0]);
             }
             break;
         }
@@ -869,7 +869,7 @@ struct Validator::Impl {
             const std::string_view type = str(c, 0);
             if (type == "DynamicLoad" || type == "RunProgram") {
                 const Param* p = c.param("dsoname");
-                unsafe(c, at(c.args[0], c), type, p && !p->value.strings.empty() ? p->value.strings[0] : std::string_view{});
+                unsafe(at(c.args[0], c), type, p && !p->value.strings.empty() ? p->value.strings[0] : std::string_view{});
             } else if (type == "DelayedReadArchive2" || type == "DelayedReadArchive") {
                 if (const Param* p = c.param("filename"); p && !p->value.strings.empty())
                     referenceAt(c, p->value.range.valid() ? p->value.range : at(*p, c), p->value.strings[0]);
@@ -887,15 +887,13 @@ struct Validator::Impl {
                    std::string(c.name()) + " is singular: it collapses space to a plane, line or point");
     }
 
-    void unsafe(const Call& c, const SourceRange& r, std::string_view type, std::string_view program) {
-        (void)c;
+    void unsafe(const SourceRange& r, std::string_view type, std::string_view program) {
         report(DiagCode::UnsafeProcedural, r,
                "procedural " + q(type) + (program.empty() ? "" : " runs " + q(program)) +
                    "; it executes external code when rendered (ribcheck never runs it)");
     }
 
-    void reference(const Call& c, std::size_t arg, std::string_view name, std::string_view what) {
-        (void)what;
+    void reference(const Call& c, std::size_t arg, std::string_view name) {
         if (arg >= c.args.size()) return;
         referenceAt(c, at(c.args[arg], c), name);
     }

@@ -126,10 +126,6 @@ bool has(const Call& c, std::size_t arg, std::size_t count) {
 bool hasFloats(const Call& c, std::size_t arg, std::size_t count) {
     return arg < c.args.size() && c.args[arg].floats.size() >= count;
 }
-int basisStep(std::string_view name, int given) {
-    (void)name;
-    return given;
-}
 }  // namespace
 
 void GraphicsState::apply(const Call& c) {
@@ -227,7 +223,7 @@ void GraphicsState::apply(const Call& c) {
         if (has(c, 0, 4)) m_options.cropWindow = {f(c, 0, 0), f(c, 0, 1), f(c, 0, 2), f(c, 0, 3)};
         break;
     case RequestId::Projection:
-        if (!s(c, 0).empty() || !c.args.empty()) {
+        if (!c.args.empty()) {
             m_options.projection = std::string(s(c, 0));
             m_options.fov = 90;
             if (const Param* p = c.param("fov"); p && !p->value.floats.empty())
@@ -331,8 +327,8 @@ void GraphicsState::apply(const Call& c) {
         if (c.args.size() >= 4) {
             attr.uBasis = c.args[0].isString() ? std::string(s(c, 0)) : std::string("(matrix)");
             attr.vBasis = c.args[2].isString() ? std::string(s(c, 2)) : std::string("(matrix)");
-            attr.uStep = basisStep(attr.uBasis, n(c, 1));
-            attr.vStep = basisStep(attr.vBasis, n(c, 3));
+            attr.uStep = n(c, 1);
+            attr.vStep = n(c, 3);
         }
         break;
     case RequestId::TextureCoordinates:
@@ -341,12 +337,6 @@ void GraphicsState::apply(const Call& c) {
         break;
     case RequestId::LightSource:
     case RequestId::AreaLightSource:
-        if (c.args.size() >= 2) {
-            const std::string key = handleKey(c.args[1]);
-            m_lights[key] = HandleInfo{c.range, handleScope()};
-            attr.lightsOn.insert(key);
-        }
-        break;
     case RequestId::Light:
         if (c.args.size() >= 2) {
             const std::string key = handleKey(c.args[1]);

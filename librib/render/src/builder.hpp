@@ -122,12 +122,11 @@ struct Impl {
     void quadric(const Call& c, QuadricKind kind);
     void quadricAsMesh(const Call& c, const Quadric& q);
     void polygons(const Call& c, std::span<const std::int32_t> nloops, std::span<const std::int32_t> nverts,
-                  std::span<const std::int32_t> verts, bool general);
+                  std::span<const std::int32_t> verts);
     static bool convexLoop(const std::vector<geom::Point3>& p);
     void badCounts(const Call& c, const std::string& why);
     void addMesh(Mesh&& m);
-    void emitGrid(const Call& c, const Grid& g, const CornerColor& Cs, const CornerColor& Os,
-                  const std::array<double, 8>& st, bool isQuadric);
+    void emitGrid(const Grid& g, const CornerColor& Cs, const CornerColor& Os, const std::array<double, 8>& st);
     double pixelsPerUnit(const Vec3& cameraPoint) const;
     /// Raster pixels per unit for a camera-space control hull (0 when it is behind the eye).
     double hullPixelsPerUnit(const std::vector<Vec3>& hull) const;
@@ -143,7 +142,7 @@ struct Impl {
     void procedural(const Call& c);
     void readArchive(const Call& c, std::string_view name);
 
-    void lightSource(const Call& c, bool ris);
+    void lightSource(const Call& c);
     void illuminate(const Call& c);
     void surface(const Call& c, bool bxdf);
     int texture(const std::string& name, const Call& c);

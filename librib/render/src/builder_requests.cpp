@@ -324,12 +324,12 @@ void Impl::request(const Call& c) {
             for (std::size_t i = 0; i < 8; ++i) attr.st[i] = f[i];
         return;
     }
-    case RequestId::LightSource: lightSource(c, false); return;
-    case RequestId::Light: lightSource(c, true); return;
+    case RequestId::LightSource:
+    case RequestId::Light: lightSource(c); return;
     case RequestId::AreaLightSource:
         note("AreaLightSource", c.range, DiagCode::RenderUnsupportedShader,
              "area lights are not modelled; a point light at the light's origin stands in", "as pointlight");
-        lightSource(c, true);
+        lightSource(c);
         return;
     case RequestId::Illuminate: illuminate(c); return;
     case RequestId::Surface: surface(c, false); return;
@@ -435,7 +435,7 @@ void Impl::request(const Call& c) {
         std::vector<std::int32_t> verts(static_cast<std::size_t>(n));
         for (std::int32_t i = 0; i < n; ++i) verts[static_cast<std::size_t>(i)] = i;
         const std::int32_t one = 1;
-        polygons(c, std::span(&one, 1), std::span(&n, 1), verts, false);
+        polygons(c, std::span(&one, 1), std::span(&n, 1), verts);
         return;
     }
     case RequestId::GeneralPolygon: {
@@ -445,16 +445,16 @@ void Impl::request(const Call& c) {
         for (std::int32_t i = 0; i < n; ++i) verts[static_cast<std::size_t>(i)] = i;
         auto nv = argInts(c, 0);
         const auto loops = static_cast<std::int32_t>(nv.size());
-        polygons(c, std::span(&loops, 1), nv, verts, true);
+        polygons(c, std::span(&loops, 1), nv, verts);
         return;
     }
     case RequestId::PointsPolygons: {
         auto nv = argInts(c, 0);
         std::vector<std::int32_t> ones(nv.size(), 1);
-        polygons(c, ones, nv, argInts(c, 1), false);
+        polygons(c, ones, nv, argInts(c, 1));
         return;
     }
-    case RequestId::PointsGeneralPolygons: polygons(c, argInts(c, 0), argInts(c, 1), argInts(c, 2), true); return;
+    case RequestId::PointsGeneralPolygons: polygons(c, argInts(c, 0), argInts(c, 1), argInts(c, 2)); return;
     case RequestId::Patch: patch(c); return;
     case RequestId::PatchMesh: patchMesh(c); return;
     case RequestId::NuPatch: nuPatch(c); return;

@@ -203,7 +203,7 @@ void Impl::beginWorld() {
     const Matrix4 saved = ctm;
     for (auto& [call, at] : pendingLights) {
         ctm = at;
-        lightSource(call->call(), call->id == RequestId::Light);
+        lightSource(call->call());
     }
     ctm = saved;
 }
@@ -451,13 +451,13 @@ void Impl::quadricAsMesh(const Call& c, const Quadric& q) {
         }
     diags.report(DiagCode::RenderUnsupportedFeature, c.range,
                  "projective transformation on a quadric: rendered tessellated (64 x 64)");
-    emitGrid(c, g, q.Cs, q.Os, q.st, true);
+    emitGrid(g, q.Cs, q.Os, q.st);
 }
 
 // ---- Geometry: polygons --------------------------------------------------------------
 
 void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::span<const std::int32_t> nverts,
-                    std::span<const std::int32_t> verts, bool general) {
+                    std::span<const std::int32_t> verts) {
     if (!geometryWanted() || !allFinite(c)) return;
     warnIfSingularTransform(c);
     const Param* P = c.param("P");
@@ -597,7 +597,6 @@ void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::sp
         }
         for (std::size_t t = before; t < m.tri.size(); t += 3) m.face.push_back(static_cast<std::uint32_t>(f));
     }
-    (void)general;
     addMesh(std::move(m));
 }
 
@@ -649,15 +648,12 @@ void Impl::addMesh(Mesh&& m) {
 
 // A tessellated parametric grid (object space) -> camera-space mesh with bilinear corner
 // colours and st.
-void Impl::emitGrid(const Call& c, const Grid& g, const CornerColor& Cs, const CornerColor& Os,
-                    const std::array<double, 8>& st, bool isQuadric) {
-    (void)c;
+void Impl::emitGrid(const Grid& g, const CornerColor& Cs, const CornerColor& Os, const std::array<double, 8>& st) {
     Mesh m;
     m.material = currentMaterial();
     m.twoSided = attr.sides != 1;
     const double det = determinant3(ctm);
     m.flip = (orientationSign() < 0) != (det < 0);   // camera-space P: det < 0 reverses the cross product
-    (void)isQuadric;
     m.P.reserve(g.P.size());
     for (const Vec3& p : g.P) m.P.push_back(xformPoint(p, ctm));
     const bool perVertexColor = Cs.varying || Os.varying || !g.Cs.empty();
@@ -791,7 +787,7 @@ std::string handleKey(const Value& v) {
 
 }  // namespace
 
-void Impl::lightSource(const Call& c, bool ris) {
+void Impl::lightSource(const Call& c) {
     if (c.args.empty()) return;
     const std::string name(c.args[0].strings.empty() ? std::string_view{} : c.args[0].strings[0]);
     if (!allFinite(c)) return;
@@ -851,7 +847,6 @@ void Impl::lightSource(const Call& c, bool ris) {
     const auto id = static_cast<std::uint32_t>(data->lights.size() - 1);
     const std::size_t handleArg = 1;
     if (c.args.size() > handleArg) lightHandles[handleKey(c.args[handleArg])] = id;
-    (void)ris;
     auto it = std::lower_bound(attr.lightsOn.begin(), attr.lightsOn.end(), id);
     attr.lightsOn.insert(it, id);
     attr.materialId = -1;

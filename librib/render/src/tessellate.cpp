@@ -64,7 +64,7 @@ struct PatchJob {
     std::size_t uniform = 0;
 };
 
-static void tessellatePatch(Impl& b, const Call& c, std::span<const float> P, const PatchJob& job,
+static void tessellatePatch(Impl& b, std::span<const float> P, const PatchJob& job,
                             const std::optional<PrimVar>& Cs, const std::optional<PrimVar>& Os,
                             const std::optional<PrimVar>& st, double u0, double u1, double v0, double v1) {
     // Tessellation density from the control net in raster units.
@@ -134,7 +134,7 @@ static void tessellatePatch(Impl& b, const Call& c, std::span<const float> P, co
             stc[static_cast<std::size_t>(k * 2 + 1)] = lerp2(us[k], vs[k], 1);
         }
     }
-    b.emitGrid(c, g, cs, os, stc, false);
+    b.emitGrid(g, cs, os, stc);
 }
 
 void Impl::patch(const Call& c) {
@@ -156,7 +156,7 @@ void Impl::patch(const Call& c) {
     job.bicubic = bicubic;
     for (std::size_t k = 0; k < need; ++k) job.ctl[k] = k;
     job.corner = {0, 1, 2, 3};
-    tessellatePatch(*this, c, P->value.floats, job, primvar(c, "Cs", 3, counts), primvar(c, "Os", 3, counts),
+    tessellatePatch(*this, P->value.floats, job, primvar(c, "Cs", 3, counts), primvar(c, "Os", 3, counts),
                     primvar(c, "st", 2, counts), 0, 1, 0, 1);
 }
 
@@ -210,7 +210,7 @@ void Impl::patchMesh(const Call& c) {
             };
             job.corner = {vidx(pu, pv), vidx(pu + 1, pv), vidx(pu, pv + 1), vidx(pu + 1, pv + 1)};
             job.uniform = static_cast<std::size_t>(pv) * static_cast<std::size_t>(su) + static_cast<std::size_t>(pu);
-            tessellatePatch(*this, c, Pv, job, Cs, Os, st, static_cast<double>(pu) / su,
+            tessellatePatch(*this, Pv, job, Cs, Os, st, static_cast<double>(pu) / su,
                             static_cast<double>(pu + 1) / su, static_cast<double>(pv) / sv, static_cast<double>(pv + 1) / sv);
         }
 }
@@ -318,7 +318,7 @@ void Impl::nuPatch(const Call& c) {
     ClassCounts counts{static_cast<std::size_t>(spansU) * static_cast<std::size_t>(spansV), varyU * varyV, npts, varyU * varyV};
     CornerColor cs, os;
     cornerColors(c, counts, cs, os, {0, varyU - 1, (varyV - 1) * varyU, varyV * varyU - 1});
-    emitGrid(c, g, cs, os, attr.st, false);
+    emitGrid(g, cs, os, attr.st);
 }
 
 // ---- Points and curves -----------------------------------------------------------------
