@@ -8,7 +8,6 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <list>
 
@@ -71,7 +70,7 @@ void markDomains(Cdt& cdt) {
 
 }  // namespace
 
-bool triangulatePolygon(std::span<const Point3> points, std::span<const std::uint32_t> loopSizes,
+bool triangulatePolygon(std::span<const Vec3> points, std::span<const std::uint32_t> loopSizes,
                         std::vector<std::uint32_t>& triangles, std::string* why) {
     std::size_t total = 0;
     for (std::uint32_t n : loopSizes) total += n;
@@ -80,11 +79,10 @@ bool triangulatePolygon(std::span<const Point3> points, std::span<const std::uin
         return false;
     }
     for (std::size_t i = 0; i < total; ++i)
-        for (double c : points[i])
-            if (!std::isfinite(c)) {
-                setReason(why, "non-finite coordinate");
-                return false;
-            }
+        if (!finite(points[i])) {
+            setReason(why, "non-finite coordinate");
+            return false;
+        }
 
     // Newell normal of the outer loop: its direction fixes the 2-D winding, so triangles
     // come out wound like the outer loop.
@@ -92,8 +90,8 @@ bool triangulatePolygon(std::span<const Point3> points, std::span<const std::uin
     const std::uint32_t outer = loopSizes[0];
     double lo[3] = {points[0][0], points[0][1], points[0][2]}, hi[3] = {lo[0], lo[1], lo[2]};
     for (std::uint32_t i = 0; i < outer; ++i) {
-        const Point3& a = points[i];
-        const Point3& b = points[(i + 1) % outer];
+        const Vec3& a = points[i];
+        const Vec3& b = points[(i + 1) % outer];
         n[0] += (a[1] - b[1]) * (a[2] + b[2]);
         n[1] += (a[2] - b[2]) * (a[0] + b[0]);
         n[2] += (a[0] - b[0]) * (a[1] + b[1]);
@@ -121,7 +119,7 @@ bool triangulatePolygon(std::span<const Point3> points, std::span<const std::uin
                          n[0] * u[1] - n[1] * u[0]};
     // Centre before projecting so coordinates far from the origin keep their precision.
     const double c0[3] = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
-    auto project = [&](const Point3& p) {
+    auto project = [&](const Vec3& p) {
         const double d[3] = {p[0] - c0[0], p[1] - c0[1], p[2] - c0[2]};
         return K::Point_2(d[0] * u[0] + d[1] * u[1] + d[2] * u[2], d[0] * v[0] + d[1] * v[1] + d[2] * v[2]);
     };
@@ -177,10 +175,7 @@ bool triangulatePolygon(std::span<const Point3> points, std::span<const std::uin
         }
         if (snapped) setReason(why, "self-intersecting loops: intersection points snapped to the nearest vertex");
         return true;
-    } catch (const std::exception&) {
-        setReason(why, "triangulation failed");
-        return false;
-    } catch (...) {
+    } catch (...) {   // CGAL's precondition and assertion exceptions: a reason, never a throw
         setReason(why, "triangulation failed");
         return false;
     }

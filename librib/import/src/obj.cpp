@@ -727,7 +727,7 @@ void ObjImporter::emitFaces(const Block& b) {
             std::vector<std::uint32_t> tris;
             bool done = false;
             if (concave[f]) {
-                std::vector<geom::Point3> pts(n);
+                std::vector<Vec3> pts(n);
                 for (std::size_t i = 0; i < n; ++i) {
                     const float* q = &P[static_cast<std::size_t>(verts[off + i]) * 3];
                     pts[i] = {q[0], q[1], q[2]};

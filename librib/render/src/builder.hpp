@@ -123,7 +123,7 @@ struct Impl {
     void quadricAsMesh(const Call& c, const Quadric& q);
     void polygons(const Call& c, std::span<const std::int32_t> nloops, std::span<const std::int32_t> nverts,
                   std::span<const std::int32_t> verts);
-    static bool convexLoop(const std::vector<geom::Point3>& p);
+    static bool convexLoop(const std::vector<Vec3>& p);
     void badCounts(const Call& c, const std::string& why);
     void addMesh(Mesh&& m);
     void emitGrid(const Grid& g, const CornerColor& Cs, const CornerColor& Os, const std::array<double, 8>& st);

@@ -567,7 +567,7 @@ void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::sp
 
     // Triangulate each face: convex single loops as fans, everything else through CGAL.
     std::size_t loop = 0, corner = 0;
-    std::vector<geom::Point3> pts;
+    std::vector<Vec3> pts;
     std::vector<std::uint32_t> loopSizes, tris, cornerIds;
     bool reported = false;
     for (std::size_t f = 0; f < nloops.size(); ++f) {
@@ -577,8 +577,7 @@ void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::sp
             for (std::int32_t k = 0; k < nverts[loop]; ++k, ++corner) {
                 const std::size_t out = perCorner ? corner : static_cast<std::size_t>(verts[corner]);
                 cornerIds.push_back(static_cast<std::uint32_t>(out));
-                const Vec3& p = m.P[out];
-                pts.push_back({p.x, p.y, p.z});
+                pts.push_back(m.P[out]);
             }
         }
         const std::size_t before = m.tri.size();
@@ -600,7 +599,7 @@ void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::sp
     addMesh(std::move(m));
 }
 
-bool Impl::convexLoop(const std::vector<geom::Point3>& p) {
+bool Impl::convexLoop(const std::vector<Vec3>& p) {
     const std::size_t n = p.size();
     if (n == 3) return true;
     Vec3 nrm{};

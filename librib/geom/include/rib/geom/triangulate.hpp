@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-// Polygon triangulation (private library rib_geom; CGAL lives only in its .cpp).
+// Polygon triangulation (librib::geom; CGAL lives only in its .cpp).
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
 
-namespace rib::geom {
+#include "rib/model/matrix.hpp"
 
-using Point3 = std::array<double, 3>;
+namespace rib::geom {
 
 /// Triangulates one planar polygon with holes: `loopSizes` splits `points` into loops, the
 /// first the outer boundary, the rest holes (GeneralPolygon's convention). Non-convex loops
@@ -18,7 +17,7 @@ using Point3 = std::array<double, 3>;
 /// plane. Appends index triples (into `points`) to `triangles`, wound like the outer loop.
 /// Returns false (and a reason) for degenerate input (fewer than 3 distinct points, zero
 /// area, non-finite coordinates); never throws.
-bool triangulatePolygon(std::span<const Point3> points, std::span<const std::uint32_t> loopSizes,
+bool triangulatePolygon(std::span<const Vec3> points, std::span<const std::uint32_t> loopSizes,
                         std::vector<std::uint32_t>& triangles, std::string* why = nullptr);
 
 }  // namespace rib::geom
