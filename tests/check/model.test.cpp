@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <sstream>
 
 #include "rib/handler.hpp"
@@ -93,12 +94,42 @@ TEST_CASE("transformValidity: one threshold on the scale-free condition ratio", 
     }
     CHECK(transformValidity(Matrix4::scale(1e-30, 1e-30, 1e-30)) == V::Valid);
     CHECK(transformValidity(Matrix4::scale(1e30, 1e30, 1e30)) == V::Valid);
+    // Beyond RtFloat's range the verdict is the inverse's: 1e100 has one, 1e-120 (|det|
+    // 1e-360 underflows) has none.
+    CHECK(transformValidity(Matrix4::scale(1e100, 1e100, 1e100)) == V::Valid);
+    CHECK(transformValidity(Matrix4::scale(1e-120, 1e-120, 1e-120)) == V::Singular);
+    Matrix4 none;
+    CHECK_FALSE(invert(Matrix4::scale(1e-120, 1e-120, 1e-120), none));
     // A projective matrix is judged as a whole: swapping z and w leaves the upper 3x3
     // singular but the map invertible.
     Matrix4 swapZW;
     swapZW(2, 2) = 0, swapZW(2, 3) = 1, swapZW(3, 2) = 1, swapZW(3, 3) = 0;
     CHECK(transformValidity(swapZW) == V::Valid);
     CHECK(transformValidity(Matrix4::perspective(90)) == V::Valid);
+}
+
+TEST_CASE("transformValidity's fast path gives invert's verdict on matrices of RtFloats", "[model]") {
+    // Entries of every float magnitude, zeros and rank-deficient rows mixed in: Singular
+    // exactly when invert() finds no inverse, NearlySingular only under the threshold.
+    std::mt19937 rng(14);
+    std::uniform_int_distribution<int> exponent(-45, 38), kind(0, 7);
+    std::uniform_real_distribution<float> mantissa(-1.f, 1.f);
+    for (int trial = 0; trial < 20000; ++trial) {
+        float f[16];
+        for (float& v : f)
+            v = kind(rng) == 0 ? 0.f : mantissa(rng) * std::pow(10.f, static_cast<float>(exponent(rng)));
+        if (kind(rng) == 0)
+            for (int c = 0; c < 4; ++c) f[4 + c] = 2 * f[c];   // row 1 = 2 row 0
+        if (kind(rng) < 4) f[3] = f[7] = f[11] = 0, f[15] = 1;   // affine
+        const Matrix4 m = Matrix4::fromFloats(f);
+        Matrix4 inverse;
+        const bool invertible = invert(m, inverse);
+        const TransformValidity v = transformValidity(m);
+        INFO("trial " << trial << ": " << m);
+        CHECK((v == TransformValidity::Singular) == !invertible);
+        if (v == TransformValidity::NearlySingular) CHECK(conditionRatio(m) < kSingularConditionRatio);
+        if (v == TransformValidity::Valid) CHECK(conditionRatio(m) >= kSingularConditionRatio);
+    }
 }
 
 TEST_CASE("GraphicsState starts with the RISpec defaults", "[model]") {

@@ -75,17 +75,6 @@ bool Matrix4::isFinite() const {
     return true;
 }
 
-Matrix4 operator*(const Matrix4& a, const Matrix4& b) {
-    Matrix4 r;
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-            double s = 0;
-            for (int k = 0; k < 4; ++k) s += a(i, k) * b(k, j);
-            r(i, j) = s;
-        }
-    return r;
-}
-
 std::ostream& operator<<(std::ostream& os, const Matrix4& mat) {
     os << '[';
     for (std::size_t i = 0; i < 16; ++i) {
@@ -165,11 +154,27 @@ double conditionRatio(const Matrix4& a) {
     return std::fabs(det(unit));
 }
 
+namespace {
+// Every entry 0 or of magnitude in [1e-60, 1e60], as any matrix of RtFloats is.
+bool entriesInSafeRange(const Matrix4& m) {
+    for (double v : m.m) {
+        const double a = std::fabs(v);
+        if (!(a == 0 || (a >= 1e-60 && a <= 1e60))) return false;
+    }
+    return true;
+}
+}  // namespace
+
 TransformValidity transformValidity(const Matrix4& m) {
+    const double ratio = conditionRatio(m);
+    // Fast path, same verdict as invert() (a cofactor inverse per request was the cost):
+    // with ratio >= 1e-9 and entries in the safe range, |det| >= 1e-9 times the product of
+    // the row norms (>= 1e-249) so it neither underflows nor cancels to 0, cofactors stay
+    // under 1e181 and the inverse's entries under about 1e130: invert() cannot fail.
+    if (ratio >= kSingularConditionRatio && entriesInSafeRange(m)) return TransformValidity::Valid;
     Matrix4 inverse;
     if (!invert(m, inverse)) return TransformValidity::Singular;
-    return conditionRatio(m) < kSingularConditionRatio ? TransformValidity::NearlySingular
-                                                       : TransformValidity::Valid;
+    return ratio < kSingularConditionRatio ? TransformValidity::NearlySingular : TransformValidity::Valid;
 }
 
 }  // namespace rib

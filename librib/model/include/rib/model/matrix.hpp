@@ -79,8 +79,18 @@ struct Matrix4 {
     bool isAffine() const { return m[3] == 0 && m[7] == 0 && m[11] == 0 && m[15] == 1; }
     friend bool operator==(const Matrix4&, const Matrix4&) = default;
 };
-/// a then b: p (a b). The CTM update is `t * ctm`.
-Matrix4 operator*(const Matrix4& a, const Matrix4& b);
+/// a then b: p (a b). The CTM update is `t * ctm`. Inline, as the renderer forms one
+/// product per particle of a Points primitive.
+inline Matrix4 operator*(const Matrix4& a, const Matrix4& b) {
+    Matrix4 r;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            double s = 0;
+            for (int k = 0; k < 4; ++k) s += a(i, k) * b(k, j);
+            r(i, j) = s;
+        }
+    return r;
+}
 /// Written as the 16 numbers in shortest round-trip form: [1 0 0 0 ...].
 std::ostream& operator<<(std::ostream&, const Matrix4&);
 
