@@ -7,7 +7,6 @@ find_package(OpenEXR CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 librib_add_library(rib_render EXPORT_NAME render
   SOURCES
-    src/math.cpp
     src/shapes.cpp
     src/bvh.cpp
     src/scene_builder.cpp

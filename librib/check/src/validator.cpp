@@ -18,6 +18,7 @@
 #include "rib/checked.hpp"
 #include "rib/model/counts.hpp"
 #include "rib/declare.hpp"
+#include "rib/model/matrix.hpp"
 
 namespace rib {
 
@@ -866,7 +867,7 @@ struct Validator::Impl {
             break;
         case RequestId::Skew:
             if (hasFloats(c, 0, 7)) {
-                const Matrix4 m = Matrix4::skew(fl(c, 0, 0), fl(c, 0, 1), fl(c, 0, 2), fl(c, 0, 3), fl(c, 0, 4), fl(c, 0, 5), fl(c, 0, 6));
+                const Matrix4 m = Matrix4::skew(fl(c, 0, 0), {fl(c, 0, 1), fl(c, 0, 2), fl(c, 0, 3)}, {fl(c, 0, 4), fl(c, 0, 5), fl(c, 0, 6)});
                 if (fl(c, 0, 0) != 0 && m == Matrix4::identity())
                     report(DiagCode::SingularTransform, at(c.args[0], c),
                            "Skew angle " + num(fl(c, 0, 0)) + " cannot turn the first direction towards the second; the request has no effect");
@@ -874,15 +875,15 @@ struct Validator::Impl {
             break;
         // references
         case RequestId::ReadArchive:
-            reference(c, 0, str(c, 0), "archive");
+            reference(c, 0, str(c, 0));
             break;
         case RequestId::Procedural: {
             const std::string_view type = str(c, 0);
             enumArg(c, 0, kProcedurals, false, "procedural");
             if (type == "RunProgram" || type == "DynamicLoad") {
-                unsafe(c, at(c.args[0], c), type, c.args.size() > 1 && !c.args[1].strings.empty() ? c.args[1].strings[0] : std::string_view{});
+                unsafe(at(c.args[0], c), type, c.args.size() > 1 && !c.args[1].strings.empty() ? c.args[1].strings[0] : std::string_view{});
             } else if (type == "DelayedReadArchive" && c.args.size() > 1 && !c.args[1].strings.empty()) {
-                reference(c, 1, c.args[1].strings[0], "archive");
+                reference(c, 1, c.args[1].strings[0]);
             }
             break;
         }
@@ -890,7 +891,7 @@ struct Validator::Impl {
             const std::string_view type = str(c, 0);
             if (type == "DynamicLoad" || type == "RunProgram") {
                 const Param* p = c.param("dsoname");
-                unsafe(c, at(c.args[0], c), type, p && !p->value.strings.empty() ? p->value.strings[0] : std::string_view{});
+                unsafe(at(c.args[0], c), type, p && !p->value.strings.empty() ? p->value.strings[0] : std::string_view{});
             } else if (type == "DelayedReadArchive2" || type == "DelayedReadArchive") {
                 if (const Param* p = c.param("filename"); p && !p->value.strings.empty())
                     referenceAt(c, p->value.range.valid() ? p->value.range : at(*p, c), p->value.strings[0]);
@@ -903,20 +904,18 @@ struct Validator::Impl {
 
     void singular(const Call& c, const Matrix4& m) {
         if (!m.isFinite()) return;   // non-finite is reported on the values
-        if (m.conditionRatio() < 1e-10)
+        if (transformValidity(m) != TransformValidity::Valid)
             report(DiagCode::SingularTransform, c.args.empty() ? c.range : at(c.args[0], c),
                    std::string(c.name()) + " is singular: it collapses space to a plane, line or point");
     }
 
-    void unsafe(const Call& c, const SourceRange& r, std::string_view type, std::string_view program) {
-        (void)c;
+    void unsafe(const SourceRange& r, std::string_view type, std::string_view program) {
         report(DiagCode::UnsafeProcedural, r,
                "procedural " + q(type) + (program.empty() ? "" : " runs " + q(program)) +
                    "; it executes external code when rendered (ribcheck never runs it)");
     }
 
-    void reference(const Call& c, std::size_t arg, std::string_view name, std::string_view what) {
-        (void)what;
+    void reference(const Call& c, std::size_t arg, std::string_view name) {
         if (arg >= c.args.size()) return;
         referenceAt(c, at(c.args[arg], c), name);
     }

@@ -52,15 +52,15 @@ struct Impl {
 
     // Attribute and transform state.
     Attributes attr;
-    Mat4 ctm;
+    Matrix4 ctm;
     struct Saved {
         bool attributes;
         Attributes attr;
-        Mat4 ctm;
+        Matrix4 ctm;
     };
     std::vector<Saved> stack;
-    Mat4 worldToCamera;
-    std::map<std::string, Mat4> coordSystems;
+    Matrix4 worldToCamera;
+    std::map<std::string, Matrix4> coordSystems;
 
     // The scene being built.
     std::shared_ptr<SceneData> data;
@@ -68,7 +68,7 @@ struct Impl {
     std::vector<PrimRef> refs;
     std::vector<Vec3> rlo, rhi;
     std::map<std::string, std::uint32_t> lightHandles;
-    std::vector<std::pair<std::unique_ptr<StoredCall>, Mat4>> pendingLights;   ///< before WorldBegin
+    std::vector<std::pair<std::unique_ptr<StoredCall>, Matrix4>> pendingLights;   ///< before WorldBegin
     std::map<std::string, int> textureIndex;
     bool materialCacheValid = false;
     double sceneShadingRate = 1;
@@ -111,11 +111,11 @@ struct Impl {
     void addPrim(PrimRef ref, const Vec3& lo, const Vec3& hi);
     bool currentLeftHanded() const;
     double orientationSign() const;
-    bool checkTransform(const Call& c);
-    static bool quadricInverse(const Mat4& m, Mat4& inv);
+    void warnIfSingularTransform(const Call& c);
+    static bool quadricInverse(const Matrix4& m, Matrix4& inv);
     bool allFinite(const Call& c);
     bool nonFinite(const Call& c, const std::string& where);
-    void concat(const Call& c, const Mat4& m);
+    void concat(const Call& c, const Matrix4& m);
 
     std::optional<PrimVar> primvar(const Call& c, std::string_view name, std::uint32_t components,
                                    const ClassCounts& counts);
@@ -126,8 +126,8 @@ struct Impl {
     void quadric(const Call& c, QuadricKind kind);
     void quadricAsMesh(const Call& c, const Quadric& q);
     void polygons(const Call& c, std::span<const std::int32_t> nloops, std::span<const std::int32_t> nverts,
-                  std::span<const std::int32_t> verts, bool general);
-    static bool convexLoop(const std::vector<geom::Point3>& p);
+                  std::span<const std::int32_t> verts);
+    static bool convexLoop(const std::vector<Vec3>& p);
     void badCounts(const Call& c, const std::string& why);
     /// The tessellation budgets, before `triangles` are allocated for the primitive: false
     /// (reported, counted as skipped) when it is over the per-primitive or the frame budget.
@@ -135,8 +135,7 @@ struct Impl {
     /// admitTriangles' per-primitive test alone, for choosing a subdivision depth.
     bool fitsPrimitiveBudget(std::uint64_t triangles) const;
     void addMesh(Mesh&& m);
-    void emitGrid(const Call& c, const Grid& g, const CornerColor& Cs, const CornerColor& Os,
-                  const std::array<double, 8>& st, bool isQuadric);
+    void emitGrid(const Grid& g, const CornerColor& Cs, const CornerColor& Os, const std::array<double, 8>& st);
     double pixelsPerUnit(const Vec3& cameraPoint) const;
     /// Raster pixels per unit for a camera-space control hull (0 when it is behind the eye).
     double hullPixelsPerUnit(const std::vector<Vec3>& hull) const;
@@ -152,7 +151,7 @@ struct Impl {
     void procedural(const Call& c);
     void readArchive(const Call& c, std::string_view name);
 
-    void lightSource(const Call& c, bool ris);
+    void lightSource(const Call& c);
     void illuminate(const Call& c);
     void surface(const Call& c, bool bxdf);
     int texture(const std::string& name, const Call& c);

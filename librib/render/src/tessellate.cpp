@@ -93,7 +93,7 @@ static PatchSegments patchSegments(const Impl& b, std::span<const float> P, cons
     return {b.segmentsFor(du * ppu, 32), b.segmentsFor(dv * ppu, 32)};
 }
 
-static void tessellatePatch(Impl& b, const Call& c, std::span<const float> P, const PatchJob& job,
+static void tessellatePatch(Impl& b, std::span<const float> P, const PatchJob& job,
                             const PatchSegments& segments, const std::optional<PrimVar>& Cs,
                             const std::optional<PrimVar>& Os, const std::optional<PrimVar>& st, double u0,
                             double u1, double v0, double v1) {
@@ -147,11 +147,12 @@ static void tessellatePatch(Impl& b, const Call& c, std::span<const float> P, co
             stc[static_cast<std::size_t>(k * 2 + 1)] = lerp2(us[k], vs[k], 1);
         }
     }
-    b.emitGrid(c, g, cs, os, stc, false);
+    b.emitGrid(g, cs, os, stc);
 }
 
 void Impl::patch(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const std::string_view type = strOf(c, 0);
     const bool bicubic = type == "bicubic";
     if (!bicubic && type != "bilinear") return badCounts(c, "unknown patch type \"" + std::string(type) + "\"");
@@ -170,12 +171,13 @@ void Impl::patch(const Call& c) {
     job.corner = {0, 1, 2, 3};
     const PatchSegments segments = patchSegments(*this, P->value.floats, job);
     if (!admitTriangles(c, patchTriangles(segments))) return;
-    tessellatePatch(*this, c, P->value.floats, job, segments, primvar(c, "Cs", 3, counts),
+    tessellatePatch(*this, P->value.floats, job, segments, primvar(c, "Cs", 3, counts),
                     primvar(c, "Os", 3, counts), primvar(c, "st", 2, counts), 0, 1, 0, 1);
 }
 
 void Impl::patchMesh(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const std::string_view type = strOf(c, 0);
     const bool bicubic = type == "bicubic";
     if (!bicubic && type != "bilinear") return badCounts(c, "unknown patch type \"" + std::string(type) + "\"");
@@ -235,7 +237,7 @@ void Impl::patchMesh(const Call& c) {
     if (!admitTriangles(c, triangles)) return;
     for (int pv = 0; pv < sv; ++pv)
         for (int pu = 0; pu < su; ++pu)
-            tessellatePatch(*this, c, Pv, jobAt(pu, pv), segments[static_cast<std::size_t>(pv) * static_cast<std::size_t>(su) + static_cast<std::size_t>(pu)],
+            tessellatePatch(*this, Pv, jobAt(pu, pv), segments[static_cast<std::size_t>(pv) * static_cast<std::size_t>(su) + static_cast<std::size_t>(pu)],
                             Cs, Os, st, static_cast<double>(pu) / su, static_cast<double>(pu + 1) / su,
                             static_cast<double>(pv) / sv, static_cast<double>(pv + 1) / sv);
 }
@@ -269,7 +271,8 @@ int nurbsBasis(const std::vector<double>& knot, int n, int order, double t, doub
 }  // namespace
 
 void Impl::nuPatch(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const int nu = intOf(c, 0), uorder = intOf(c, 1), nv = intOf(c, 5), vorder = intOf(c, 6);
     const auto uknot = floatsOf(c, 2), vknot = floatsOf(c, 7);
     double umin = floatOf(c, 3), umax = floatOf(c, 4), vmin = floatOf(c, 8), vmax = floatOf(c, 9);
@@ -354,13 +357,14 @@ void Impl::nuPatch(const Call& c) {
     ClassCounts counts{static_cast<std::size_t>(spansU) * static_cast<std::size_t>(spansV), varyU * varyV, npts, varyU * varyV};
     CornerColor cs, os;
     cornerColors(c, counts, cs, os, {0, varyU - 1, (varyV - 1) * varyU, varyV * varyU - 1});
-    emitGrid(c, g, cs, os, attr.st, false);
+    emitGrid(g, cs, os, attr.st);
 }
 
 // ---- Points and curves -----------------------------------------------------------------
 
 void Impl::points(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const Param* P = c.param("P");
     if (!P || P->value.floats.size() < 3) return badCounts(c, "needs \"P\"");
     const std::size_t n = P->value.floats.size() / 3;
@@ -372,7 +376,7 @@ void Impl::points(const Call& c) {
     if (!admitTriangles(c, n)) return;   // one sphere per point
     const std::uint32_t material = currentMaterial();
     const double sign = orientationSign();
-    const Mat4 base = ctm;
+    const Matrix4 base = ctm;
     // Each point is a sphere of diameter width: the silhouette of RenderMan's round points.
     for (std::size_t i = 0; i < n; ++i) {
         const double w = width ? width->values[width->storage == StorageClass::Constant ? 0 : i] : constantWidth;
@@ -381,7 +385,7 @@ void Impl::points(const Call& c) {
         q.kind = QuadricKind::Sphere;
         q.p = {w / 2, -w / 2, w / 2};
         q.thetaMax = 2 * std::numbers::pi;
-        q.toCamera = translateMatrix(P->value.floats[i * 3], P->value.floats[i * 3 + 1], P->value.floats[i * 3 + 2]) * base;
+        q.toCamera = Matrix4::translate(P->value.floats[i * 3], P->value.floats[i * 3 + 1], P->value.floats[i * 3 + 2]) * base;
         if (!quadricInverse(q.toCamera, q.toObject)) continue;
         q.Cs.c.fill(Cs ? pvColor(*Cs, Cs->storage == StorageClass::Constant || Cs->storage == StorageClass::Uniform ? 0 : i) : attr.color);
         q.Os.c.fill(Os ? pvColor(*Os, Os->storage == StorageClass::Constant || Os->storage == StorageClass::Uniform ? 0 : i) : attr.opacity);
@@ -404,7 +408,8 @@ void Impl::points(const Call& c) {
 }
 
 void Impl::curves(const Call& c) {
-    if (!geometryWanted() || !allFinite(c) || !checkTransform(c)) return;
+    if (!geometryWanted() || !allFinite(c)) return;
+    warnIfSingularTransform(c);
     const bool cubic = strOf(c, 0) == "cubic";
     if (!cubic && strOf(c, 0) != "linear") return badCounts(c, "type must be \"linear\" or \"cubic\"");
     const auto nverts = intsOf(c, 1);
