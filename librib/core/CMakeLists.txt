@@ -6,6 +6,7 @@ librib_add_library(rib_core EXPORT_NAME core
     src/source.cpp
     src/buffer_memory.cpp
     src/diagnostics.cpp
+    src/spelling.cpp
     src/request_table.cpp
     src/value.cpp
     src/declare.cpp

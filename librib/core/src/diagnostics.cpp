@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "rib/diagnostics.hpp"
+#include "rib/spelling.hpp"
 
 namespace rib {
 namespace {
@@ -99,8 +100,72 @@ const DiagInfo* findDiag(std::string_view id) {
 
 std::span<const DiagInfo> allDiags() { return kDiags; }
 
+namespace {
+
+constexpr std::string_view kEllipsis = "\u2026";
+
+bool isContinuationByte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+/// Whether appendDisplayText would change `s` (the common case, plain ASCII, is a scan).
+bool needsDisplayEscape(std::string_view s) {
+    for (char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c < 0x20 || c >= 0x7F) return true;
+    }
+    return false;
+}
+
+/// A message as sinks get it: escaped, and cut at kMaxMessageBytes of input text.
+std::string displayMessage(std::string& message) {
+    std::string_view m = message;
+    const bool cut = m.size() > DiagnosticEngine::kMaxMessageBytes;
+    if (cut) {
+        std::size_t n = DiagnosticEngine::kMaxMessageBytes;
+        while (n > 0 && isContinuationByte(m[n])) --n;   // at a code point's start
+        m = m.substr(0, n);
+    }
+    if (!cut && !needsDisplayEscape(m)) return std::move(message);
+    std::string out;
+    out.reserve(m.size() + 8);
+    appendDisplayText(out, m);
+    if (cut) out += kEllipsis;
+    return out;
+}
+
+}  // namespace
+
+std::optional<Snippet> snippetOf(const SourceManager& sources, const SourceRange& range) {
+    if (!range.valid() || range.isBinary()) return std::nullopt;
+    const auto x = sources.lineExcerpt(range, kSnippetWindow);
+    if (!x || x->text.empty()) return std::nullopt;
+    const std::string_view line = x->text;
+    const std::size_t at = static_cast<std::size_t>(std::min<std::uint64_t>(range.begin - x->offset, line.size()));
+    std::size_t b = 0, e = line.size();
+    if (!x->startsLine || !x->endsLine || line.size() > kSnippetWindow) {
+        // A window with some context before the caret and the rest after it.
+        constexpr std::size_t kBefore = kSnippetWindow / 3;
+        b = at > kBefore ? at - kBefore : 0;
+        e = std::min(line.size(), b + kSnippetWindow);
+        if (e - b < kSnippetWindow) b = e > kSnippetWindow ? e - kSnippetWindow : 0;
+        for (int k = 0; k < 3 && b < at && isContinuationByte(line[b]); ++k) ++b;
+        for (int k = 0; k < 3 && e > at && e < line.size() && isContinuationByte(line[e]); ++k) --e;
+    }
+    const std::size_t markEnd =
+        std::min(e, at + static_cast<std::size_t>(std::min<std::uint64_t>(range.end - range.begin, line.size())));
+    Snippet s;
+    if (b > 0 || !x->startsLine) s.text += kEllipsis;
+    appendDisplayText(s.text, line.substr(b, at - b));
+    s.caret = static_cast<std::uint32_t>(s.text.size());
+    appendDisplayText(s.text, line.substr(at, markEnd > at ? markEnd - at : 0));
+    s.width = static_cast<std::uint32_t>(s.text.size() - s.caret);
+    appendDisplayText(s.text, line.substr(std::max(at, markEnd), e - std::max(at, markEnd)));
+    if (e < line.size() || !x->endsLine) s.text += kEllipsis;
+    return s;
+}
+
 DiagnosticEngine::DiagnosticEngine(DiagnosticSink& sink, const SourceManager& sources)
-    : m_sink(sink), m_sources(sources), m_override(kMaxCode + 1, 0), m_perCode(kMaxCode + 1, 0) {}
+    : m_sink(sink), m_sources(sources), m_override(kMaxCode + 1, 0), m_perCode(kMaxCode + 1, 0),
+      m_onLine(kMaxCode + 1, 0) {}
 
 void DiagnosticEngine::setSeverity(DiagCode code, std::optional<Severity> severity) {
     const auto c = static_cast<std::size_t>(code);
@@ -135,9 +200,27 @@ void DiagnosticEngine::report(Diagnostic d) {
     if (m_werror && d.severity == Severity::Warning) d.severity = Severity::Error;
     if (d.severity >= Severity::Error) ++m_errors;
     else if (d.severity == Severity::Warning) ++m_warnings;
+    if (c < m_onLine.size() && d.range.valid() && !d.range.isBinary()) {
+        // One bad value repeated along a mesh line would otherwise print once per value.
+        if (d.range.file != m_lineFile || d.range.line != m_line) {
+            for (DiagCode k : m_onLineCodes) m_onLine[static_cast<std::size_t>(k)] = 0;
+            m_onLineCodes.clear();
+            m_lineFile = d.range.file;
+            m_line = d.range.line;
+        }
+        const std::uint32_t seen = m_onLine[c]++;
+        if (seen == 0) m_onLineCodes.push_back(d.code);
+        if (seen > kRepeatsShown) return;
+        if (seen == kRepeatsShown) {
+            d.message = "more [" + std::string(diagInfo(d.code).id) + "] findings on this line are counted but not shown";
+            d.notes.clear();
+        }
+    }
+    d.message = displayMessage(d.message);
+    for (DiagnosticNote& n : d.notes) n.message = displayMessage(n.message);
     // Streamed inputs drop their bytes after each request, so capture the line now.
     if (d.snippet.empty() && d.range.valid() && !d.range.isBinary()) {
-        if (auto line = m_sources.lineText(d.range)) d.snippet.assign(*line);
+        if (auto snippet = snippetOf(m_sources, d.range)) d.snippet = std::move(*snippet);
     }
     m_sink.report(d);
 }
@@ -145,7 +228,7 @@ void DiagnosticEngine::report(Diagnostic d) {
 std::string formatLocation(const SourceManager& sources, const SourceRange& range) {
     std::string out;
     if (!range.valid()) return out;
-    out.append(sources.name(range.file));
+    appendDisplayText(out, sources.name(range.file));
     if (range.isBinary()) {
         out += ":@";
         out += std::to_string(range.begin);
@@ -173,19 +256,21 @@ const char* colorOf(Severity s) {
     return "";
 }
 
-// Prints the source line and a caret line under [column, column + width).
-void printSnippet(std::ostream& out, std::string_view line, const SourceRange& range, bool color) {
-    if (line.empty() || range.isBinary()) return;
-    // Tabs are kept so the caret line stays aligned in terminals and editors.
-    out << "  " << line << '\n' << "  ";
-    const std::size_t col = range.column > 0 ? range.column - 1 : 0;
-    for (std::size_t i = 0; i < col && i < line.size(); ++i) out << (line[i] == '\t' ? '\t' : ' ');
-    std::size_t width = 1;
-    if (range.end > range.begin) {
-        width = static_cast<std::size_t>(range.end - range.begin);
-        if (col < line.size()) width = std::min(width, line.size() - col);
-        width = std::max<std::size_t>(width, 1);
+// Prints the snippet and a caret line under its marked bytes. The caret line has a space
+// for each code point before the mark (the snippet is escaped, so each is one column) and
+// keeps tabs, so it stays aligned in terminals and editors.
+void printSnippet(std::ostream& out, const Snippet& s, bool color) {
+    if (s.empty()) return;
+    out << "  " << s.text << '\n' << "  ";
+    std::string pad;
+    for (std::size_t i = 0; i < s.caret && i < s.text.size(); ++i) {
+        if (s.text[i] == '\t') pad += '\t';
+        else if (!isContinuationByte(s.text[i])) pad += ' ';
     }
+    std::size_t width = 0;
+    for (std::size_t i = s.caret; i < s.caret + s.width && i < s.text.size(); ++i)
+        width += !isContinuationByte(s.text[i]);
+    out << pad;
     if (color) out << "\x1b[1;32m";
     out << '^';
     for (std::size_t i = 1; i < width; ++i) out << '~';
@@ -207,7 +292,7 @@ void TextSink::report(const Diagnostic& d) {
     m_out << toString(d.severity) << ':';
     if (color) m_out << "\x1b[0m";
     m_out << ' ' << d.message << " [" << diagInfo(d.code).id << "]\n";
-    if (m_options.snippets) printSnippet(m_out, d.snippet, d.range, color);
+    if (m_options.snippets) printSnippet(m_out, d.snippet, color);
     for (const DiagnosticNote& n : d.notes) {
         const std::string nloc = formatLocation(m_sources, n.range);
         if (!nloc.empty()) m_out << nloc << ": ";
@@ -216,7 +301,7 @@ void TextSink::report(const Diagnostic& d) {
         if (color) m_out << "\x1b[0m";
         m_out << ' ' << n.message << '\n';
         if (m_options.snippets && n.range.valid()) {
-            if (auto line = m_sources.lineText(n.range)) printSnippet(m_out, *line, n.range, color);
+            if (auto snippet = snippetOf(m_sources, n.range)) printSnippet(m_out, *snippet, color);
         }
     }
 }

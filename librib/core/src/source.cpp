@@ -648,4 +648,50 @@ std::optional<std::string_view> SourceManager::lineText(const SourceRange& range
     return std::nullopt;
 }
 
+namespace {
+
+bool isLineBreak(char c) { return c == '\n' || c == '\r'; }
+
+/// The bytes of the line around `pos` within `radius` of it, from `buf` (the bytes from
+/// offset `base`; `whole`: the whole input). Looks at 2 * radius bytes at most, however
+/// long the line. `cutStart` / `cutEnd`: the window `buf` ends inside the radius before
+/// the line does, so a longer buffer could show more.
+std::optional<SourceManager::LineExcerpt> excerptAround(std::string_view buf, std::uint64_t base, bool whole,
+                                                        std::uint64_t pos, std::size_t radius, bool& cutStart,
+                                                        bool& cutEnd) {
+    if (pos < base || pos - base > buf.size()) return std::nullopt;
+    const auto at = static_cast<std::size_t>(pos - base);
+    const std::size_t lo = at > radius ? at - radius : 0;
+    const std::size_t hi = buf.size() - at > radius ? at + radius : buf.size();
+    std::size_t b = at, e = at;
+    while (b > lo && !isLineBreak(buf[b - 1])) --b;
+    while (e < hi && !isLineBreak(buf[e])) ++e;
+    SourceManager::LineExcerpt x;
+    x.startsLine = b == 0 ? whole : isLineBreak(buf[b - 1]);
+    x.endsLine = e == buf.size() ? whole : isLineBreak(buf[e]);
+    cutStart = b == 0 && !x.startsLine && at < radius;
+    cutEnd = e == buf.size() && !x.endsLine && e < at + radius;
+    x.text = buf.substr(b, e - b);
+    x.offset = base + b;
+    return x;
+}
+
+}  // namespace
+
+std::optional<SourceManager::LineExcerpt> SourceManager::lineExcerpt(const SourceRange& range,
+                                                                     std::size_t radius) const {
+    if (!range.valid() || range.file >= m_entries.size() || range.isBinary()) return std::nullopt;
+    const Entry& e = *m_entries[range.file];
+    const std::optional<std::string_view> all = wholeInput(e);
+    bool cutStart = false, cutEnd = false;
+    std::uint64_t base = 0;
+    if (auto window = streamWindow(e, base)) {
+        // As lineText: what the window cuts short is taken from the input when resident.
+        auto x = excerptAround(*window, base, false, range.begin, radius, cutStart, cutEnd);
+        if (x && !cutStart && (!cutEnd || !all)) return x;
+    }
+    if (all) return excerptAround(*all, 0, true, range.begin, radius, cutStart, cutEnd);
+    return std::nullopt;
+}
+
 }  // namespace rib

@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rib/spelling.hpp"
+
 namespace rib::tools {
 
 std::optional<std::filesystem::path> findUpwards(const std::filesystem::path& dir, std::string_view name) {
@@ -62,7 +64,7 @@ bool writeFileAtomically(const std::filesystem::path& target, std::string_view b
 
 RecordLocation toRecordLocation(const SourceManager& sources, const SourceRange& range) {
     RecordLocation loc;
-    loc.file = std::string(sources.name(range.file));
+    loc.file = displayText(sources.name(range.file));   // a file name is input too
     loc.line = range.line;
     loc.column = range.column;
     loc.offset = range.begin;
@@ -80,7 +82,7 @@ void RecordingSink::report(const Diagnostic& d) {
     r.severity = d.severity;
     if (d.range.valid()) r.location = toRecordLocation(m_sources, d.range);
     r.message = d.message;
-    r.snippet = d.snippet;
+    r.snippet = d.snippet.text;
     for (const DiagnosticNote& n : d.notes) {
         RecordNote note;
         if (n.range.valid()) note.location = toRecordLocation(m_sources, n.range);

@@ -62,15 +62,31 @@ struct DiagnosticNote {
     std::string message;
 };
 
+/// A source line made ready to show under a diagnostic: at most kSnippetWindow source bytes
+/// of it around the range (a longer line is cut to a window, `…` on each cut side, as clang
+/// and rustc do), escaped with appendDisplayText. `caret` and `width` are byte offsets into
+/// `text`: where the marked range starts and how many of its bytes are shown.
+struct Snippet {
+    std::string text;
+    std::uint32_t caret = 0;
+    std::uint32_t width = 0;
+    bool empty() const { return text.empty(); }
+};
+/// Lines up to this many bytes are shown whole; longer ones as a window of this many bytes.
+inline constexpr std::size_t kSnippetWindow = 200;
+/// The snippet of `range` (nullopt for binary positions and bytes no longer resident).
+/// Bounded work: reads at most 2 * kSnippetWindow bytes of the line.
+std::optional<Snippet> snippetOf(const SourceManager& sources, const SourceRange& range);
+
 struct Diagnostic {
     DiagCode code{};
     Severity severity = Severity::Error;
     SourceRange range;
     std::string message;
     std::vector<DiagnosticNote> notes;
-    /// Source line of `range`, captured at report time if the bytes were resident (streamed
-    /// inputs release their bytes later). Empty for binary positions.
-    std::string snippet;
+    /// Of `range`, captured at report time if the bytes were resident (streamed inputs
+    /// release their bytes later). Empty for binary positions.
+    Snippet snippet;
 };
 std::ostream& operator<<(std::ostream&, const Diagnostic&);
 
@@ -81,7 +97,10 @@ public:
 };
 
 /// What library code talks to: fills in default severities and snippets, applies the
-/// severity overrides and counts. Not thread-safe; use one per thread.
+/// severity overrides and counts, and keeps the output readable on any input: messages are
+/// escaped (appendDisplayText) and cut at kMaxMessageBytes, and after kRepeatsShown reports
+/// of one code on one source line the rest are counted but not passed to the sink (one
+/// report says so). Not thread-safe; use one per thread.
 class DiagnosticEngine {
 public:
     DiagnosticEngine(DiagnosticSink& sink, const SourceManager& sources);
@@ -91,6 +110,11 @@ public:
     void report(Diagnostic d);
     void report(DiagCode code, const SourceRange& range, std::string message,
                 std::vector<DiagnosticNote> notes = {});
+
+    /// Longest message passed to the sink (longer ones end in `…`).
+    static constexpr std::size_t kMaxMessageBytes = 1024;
+    /// Reports of one code on one source line shown before the rest are held back.
+    static constexpr std::uint32_t kRepeatsShown = 8;
 
     std::size_t errorCount() const { return m_errors; }
     std::size_t warningCount() const { return m_warnings; }
@@ -107,6 +131,11 @@ private:
     const SourceManager& m_sources;
     std::vector<std::uint8_t> m_override;   // per code: 0 = default, 1 + Severity, 255 = off
     std::vector<std::uint32_t> m_perCode;
+    // Reports per code on the line of the last report (file, line), for kRepeatsShown.
+    std::vector<std::uint32_t> m_onLine;
+    std::vector<DiagCode> m_onLineCodes;   // the codes m_onLine counts, to reset them
+    FileId m_lineFile = kNoFile;
+    std::uint32_t m_line = 0;
     std::size_t m_errors = 0;
     std::size_t m_warnings = 0;
     bool m_werror = false;

@@ -127,6 +127,17 @@ public:
     /// available without re-reading (always for whole-buffer inputs); for snippets.
     std::optional<std::string_view> lineText(const SourceRange& range) const;
 
+    /// At most `radius` bytes either side of `range.begin` on its line, for snippets: the
+    /// work is bounded by the radius, however long the line (a 10 MB mesh line costs no more
+    /// than a short one). Same availability as lineText.
+    struct LineExcerpt {
+        std::string_view text;
+        std::uint64_t offset = 0;   ///< of text's first byte
+        bool startsLine = false;    ///< text begins where the line does
+        bool endsLine = false;      ///< text ends where the line does
+    };
+    std::optional<LineExcerpt> lineExcerpt(const SourceRange& range, std::size_t radius) const;
+
 private:
     struct Entry;
     std::unique_ptr<SourceStream> readMappedFile(Entry&);

@@ -68,7 +68,7 @@ struct DiagnosticRecord {
     std::optional<RecordLocation> location;
     std::string message;
     std::vector<RecordNote> notes;
-    std::string snippet;   ///< the source line, if known
+    std::string snippet;   ///< the source line or its window around the range, escaped (Snippet::text)
     std::string text;      ///< the TextSink rendering (location, message, caret, notes)
 };
 
