@@ -2,6 +2,7 @@
 // ASCII lexical rules (facts §1): one test per rule, with exact values and positions.
 #include <catch2/catch.hpp>
 
+#include "rib/spelling.hpp"
 #include "reader_helpers.hpp"
 
 using namespace rib;
@@ -22,7 +23,7 @@ std::vector<std::string> lex(const std::string& bytes, LexOptions options = {}) 
         switch (t.kind) {
             case TokenKind::Name: d = "N " + std::string(lx.nameText(t)); break;
             case TokenKind::Integer: d = "I " + std::to_string(t.i); break;
-            case TokenKind::Real: d = "R " + formatFloat(t.f); break;
+            case TokenKind::Real: d = "R " + floatText(t.f); break;
             case TokenKind::String: d = "S " + test::transcriptString(lx.stringValue(t)); break;
             case TokenKind::ArrayBegin: d = "["; break;
             case TokenKind::ArrayEnd: d = "]"; break;

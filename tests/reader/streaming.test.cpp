@@ -8,6 +8,7 @@
 #include <bit>
 
 #include "corpus.hpp"
+#include "rib/spelling.hpp"
 #include "reader_helpers.hpp"
 
 using namespace rib;
@@ -59,7 +60,7 @@ std::vector<std::string> tokens(SourceStream& s, FileId id) {
             case TokenKind::FloatArray: {
                 std::vector<float> v(t.valueSize);
                 lx.floatArray(t, v.data());
-                for (float f : v) d += " " + formatFloat(f);
+                for (float f : v) d += " " + floatText(f);
                 break;
             }
             case TokenKind::Invalid: d += " " + std::string(diagInfo(t.error).id); break;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rib/handler.hpp"
+#include "rib/spelling.hpp"
 #include "rib/write/writer.hpp"
 
 using namespace rib;
@@ -240,13 +241,13 @@ TEST_CASE("ascii strings are escaped on output", "[write][ascii]") {
 }
 
 TEST_CASE("floats print in the shortest exact form", "[write][ascii]") {
-    CHECK(shortestFloat(0.1f) == "0.1");
-    CHECK(shortestFloat(1.0f) == "1");
-    CHECK(shortestFloat(-0.0f) == "-0.0");   // "-0" would read as the integer 0
-    CHECK(shortestFloat(16777216.f) == "16777216");
-    CHECK(shortestFloat(3.4028235e38f) == "3.4028235e+38");
-    CHECK(shortestFloat(1.17549435e-38f) == "1.1754944e-38");
-    CHECK(shortestFloat(std::numeric_limits<float>::infinity()) == "1e39");
+    CHECK(floatText(0.1f) == "0.1");
+    CHECK(floatText(1.0f) == "1");
+    CHECK(floatText(-0.0f) == "-0.0");   // "-0" would read as the integer 0
+    CHECK(floatText(16777216.f) == "16777216");
+    CHECK(floatText(3.4028235e38f) == "3.4028235e+38");
+    CHECK(floatText(1.17549435e-38f) == "1.1754944e-38");
+    CHECK(floatText(std::numeric_limits<float>::infinity()) == "1e39");
 }
 
 TEST_CASE("undeclared float parameters stay real in ascii output", "[write][ascii]") {

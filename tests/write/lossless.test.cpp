@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "rib/spelling.hpp"
 #include "write_test_util.hpp"
 
 using namespace rib;
@@ -106,7 +107,7 @@ TEST_CASE("the float/double choice agrees with comparing shortest spellings on r
         for (int digits : {0, 7, 8, 9}) {
             std::string lex;
             if (digits == 0) {
-                lex = shortestFloat(f);
+                lex = floatText(f);
             } else {
                 std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(f));
                 lex = buf;
@@ -122,7 +123,7 @@ TEST_CASE("the float/double choice agrees with comparing shortest spellings on r
             for (char c : lex.substr(0, lex.find('e')))
                 if (c >= '0' && c <= '9' && !(sig.empty() && c == '0')) sig.push_back(c);
             while (!sig.empty() && sig.back() == '0') sig.pop_back();
-            std::string want = shortestFloat(g);
+            std::string want = floatText(g);
             if (sig.size() > 6 && v != static_cast<double>(g) && static_cast<float>(v) == g) {
                 char* e = std::to_chars(buf, buf + sizeof buf, v).ptr;
                 std::string ds(buf, e);

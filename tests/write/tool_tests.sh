@@ -214,6 +214,26 @@ conv_errors)
     expect_rc 0 "$RIBCONV" --binary -o nan.ribb nan.rib   # binary holds it
     od -An -tx1 nan.ribb | tr -d ' \n' | grep -q 'a47fc00000' || fail "binary output lost the NaN"
     ;;
+nonfinite)
+    # A binary infinity is written 1e39 by both tools (it reads back as that infinity), never
+    # `inf`; a binary NaN is refused by both with its byte offset; byte 0377 in a string is
+    # a binary string is escaped by both.
+    printf 'Translate \244\177\200\000\000 \244\377\200\000\000 0\nSurface \223a\377b\n' > inf.rib
+    expect_rc 0 "$RIBFMT" inf.rib > fmt.rib
+    expect_rc 0 "$RIBCONV" --ascii inf.rib > conv.rib
+    for out in fmt.rib conv.rib; do
+        grep -q '^Translate 1e39 -1e39 0$' $out || fail "$out: infinity: $(cat -v $out)"
+        grep -qF 'Surface "a\377b"' $out || fail "$out: byte 0377: $(cat -v $out)"
+        grep -q 'inf' $out && fail "$out holds inf"
+        expect_rc 0 "$RIBCONV" --binary -o back.ribb $out
+        od -An -tx1 back.ribb | tr -d ' \n' | grep -q 'a47f800000a4ff800000' || fail "$out: 1e39 did not read back as infinity"
+    done
+    printf 'Translate \244\177\300\000\000 0 0\n' > nan.rib
+    expect_rc 2 "$RIBFMT" nan.rib > /dev/null 2> err-fmt.txt   # an input error (format.md)
+    expect_rc 1 "$RIBCONV" --ascii nan.rib > /dev/null 2> err-conv.txt
+    grep -q 'nan.rib:@10: error: .*\[nan-in-ascii\]' err-fmt.txt || fail "ribfmt NaN: $(cat err-fmt.txt)"
+    grep -q 'nan.rib:@10: error: .*\[nan-in-ascii\]' err-conv.txt || fail "ribconv NaN: $(cat err-conv.txt)"
+    ;;
 *)
     fail "unknown case"
     ;;

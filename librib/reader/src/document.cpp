@@ -18,6 +18,7 @@
 
 #include "rib/buffer_memory.hpp"
 #include "rib/lexer.hpp"
+#include "rib/spelling.hpp"
 
 namespace rib {
 
@@ -84,14 +85,6 @@ SyntaxKind syntaxKind(TokenKind k) {
         case TokenKind::StructureComment: return SyntaxKind::StructureComment;
         default: return SyntaxKind::Invalid;
     }
-}
-
-/// A real spelled so that it lexes back as a real with the same float bits (`3` -> `3.0`,
-/// `-0` -> `-0.0`); `1e+20`, `inf` and `nan` already cannot read as integers.
-std::string realText(float f) {
-    std::string s = formatFloat(f);
-    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-    return s;
 }
 
 /// One positional or parameter value: a scalar token, or `[` ... `]`, or a float array.
@@ -167,8 +160,8 @@ public:
     /// ASCII spelling: RIB has no NaN literal, so the document cannot be written as text.
     void checkBinaryNaN(const Token& t, std::span<const float> floats = {}) {
         const bool nan = t.kind == TokenKind::FloatArray
-                             ? std::any_of(floats.begin(), floats.end(), [](float f) { return std::isnan(f); })
-                             : t.kind == TokenKind::Real && std::isnan(t.f);
+                             ? std::any_of(floats.begin(), floats.end(), [](float f) { return !hasRibSpelling(f); })
+                             : t.kind == TokenKind::Real && !hasRibSpelling(t.f);
         if (nan)
             report(DiagCode::NanInAscii, t.range(m_file),
                    "a binary NaN has no ASCII spelling (RIB has no NaN literal), so the file cannot be written as text");
@@ -337,9 +330,9 @@ private:
 std::string binarySpelling(const Token& t, const Lexer& lexer) {
     switch (t.kind) {
         case TokenKind::Name: return std::string(lexer.nameText(t));
-        case TokenKind::Integer: return std::to_string(t.i);
-        case TokenKind::Real: return realText(t.f);
-        case TokenKind::String: return quoteString(lexer.stringValue(t));
+        case TokenKind::Integer: return intText(t.i);
+        case TokenKind::Real: return realText(t.f);   // ±1e39 for an infinity; a NaN is reported
+        case TokenKind::String: return quoted(lexer.stringValue(t));
         default: return {};
     }
 }

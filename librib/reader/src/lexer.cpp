@@ -1510,43 +1510,4 @@ Lexer::Scan Lexer::scanBinaryStringOperand(const char*& p, const char* end, std:
     return Scan::Done;
 }
 
-// ---------------------------------------------------------------------------------------
-
-std::string formatFloat(float f) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, f);
-    return std::string(buf, r.ptr);
-}
-
-std::string quoteString(std::string_view s) {
-    std::string out;
-    out.reserve(s.size() + 2);
-    out += '"';
-    for (char c : s) {
-        switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
-            case '\b': out += "\\b"; break;
-            case '\f': out += "\\f"; break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
-                    char buf[5];
-                    unsigned v = static_cast<unsigned char>(c);
-                    buf[0] = '\\';
-                    buf[1] = static_cast<char>('0' + ((v >> 6) & 7));
-                    buf[2] = static_cast<char>('0' + ((v >> 3) & 7));
-                    buf[3] = static_cast<char>('0' + (v & 7));
-                    out.append(buf, 4);
-                } else {
-                    out += c;
-                }
-        }
-    }
-    out += '"';
-    return out;
-}
-
 }  // namespace rib

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// Shortest number spellings, decimal comparison and source-number scanning.
+// Decimal comparison and source-number scanning for the writers' lossless choices (the
+// spellings themselves are rib/spelling.hpp's).
 #include "number_text.hpp"
+
+#include "rib/spelling.hpp"
 
 #include <array>
 #include <bit>
@@ -10,196 +13,12 @@
 #include <cstring>
 #include <limits>
 
-// Dragonbox (shortest digits of a float, ~4x faster than std::to_chars) from libfmt's
-// headers alone: no library to link, nothing in librib's interface.
+// Dragonbox (the shortest digits of a float) from libfmt's headers alone, for
+// decimalNeedsDouble: no library to link, nothing in librib's interface.
 #define FMT_HEADER_ONLY
 #include <fmt/format.h>
 
 namespace rib::detail {
-
-namespace {
-
-/// The 8 decimal digits of `n` (< 10^8, leading zeros included) as ASCII in one register,
-/// the most significant digit in the lowest byte (so storing it little-endian prints it).
-/// SWAR: split into two 4-digit lanes, then each lane into 2-digit lanes (/100), then into
-/// digits (/10), each division one multiply-shift for all lanes at once (x * 10486 >> 20 is
-/// x / 100 for x < 10^4, x * 103 >> 10 is x / 10 for x < 100, and no lane's product reaches
-/// the next lane). `x + (2^k - m) * q` puts the quotient above the remainder in one step,
-/// so the digits come out most significant in the highest byte; a byte swap turns them.
-inline std::uint64_t asciiDigits8(std::uint32_t n) {
-    static_assert(std::endian::native == std::endian::little);
-    const std::uint64_t n64 = n;
-    const std::uint64_t x = n64 + ((std::uint64_t{1} << 32) - 10000) * (n64 / 10000);
-    const std::uint64_t h = ((x * 10486) >> 20) & 0x0000007F0000007Full;
-    const std::uint64_t y = x + ((std::uint64_t{1} << 16) - 100) * h;
-    const std::uint64_t t = ((y * 103) >> 10) & 0x000F000F000F000Full;
-    const std::uint64_t z = y + (256 - 10) * t;
-    return __builtin_bswap64(z) | 0x3030303030303030ull;
-}
-
-inline void store8(char* p, std::uint64_t v) { std::memcpy(p, &v, 8); }
-
-/// Decimal digits of `v` (> 0). All v with the same bit width have k or k + 1 digits; the
-/// entry for that width is k * 2^32 plus, when a power of ten 10^k lies in the width's
-/// range, 2^32 - 10^k, so adding v carries into the top half exactly when v >= 10^k.
-inline int digitCount(std::uint32_t v) {
-    static constexpr auto kTable = [] {
-        std::array<std::uint64_t, 32> t{};
-        for (unsigned i = 0; i < 32; ++i) {
-            const std::uint64_t lo = std::uint64_t{1} << i, hi = (std::uint64_t{2} << i) - 1;
-            std::uint64_t k = 1, p = 10;
-            for (; p <= lo; p *= 10) ++k;   // lo has k digits, p = 10^k
-            t[i] = (k << 32) + (p <= hi ? (std::uint64_t{1} << 32) - p : 0);
-        }
-        return t;
-    }();
-    return static_cast<int>((v + kTable[31 ^ __builtin_clz(v)]) >> 32);   // v > 0: no zero check
-}
-
-/// std::to_chars' spelling of the NaNs and infinities (`bits` has the sign).
-char* nonFiniteChars(char* p, std::uint32_t bits) {
-    if (bits >> 31) *p++ = '-';
-    std::memcpy(p, (bits & 0x7fffffffu) > 0x7f800000u ? "nan" : "inf", 3);
-    return p + 3;
-}
-
-/// std::to_chars(p, e, f) without a format for the finite non-zero float of magnitude bits
-/// `mag`, the sign already written: the shortest digits that read back as `f`, printed as
-/// fixed or scientific (`1e-05`, `1.5e+20`), whichever is shorter, fixed on a tie. Stores
-/// are of 8 bytes (the caller gives 32 bytes of room), so they need no calls.
-[[gnu::always_inline]] inline char* finiteChars(char* p, std::uint32_t mag) {
-    const auto dec = fmt::detail::dragonbox::to_decimal(std::bit_cast<float>(mag));
-    const auto sig = static_cast<std::uint32_t>(dec.significand);
-    const int e = dec.exponent;
-    const int d = digitCount(sig);   // at most 9 for a float
-    const int whole = d + e;         // digits before the point in fixed form
-    // Fixed is len d + 1 against scientific's d + 5 when the point falls inside the digits;
-    // fixed with integers (e >= 0) wins while e <= 4 + (d > 1), with 0.000ddd while the
-    // zeros after the point number at most 2 + (d > 1).
-    if (e >= 0 && e <= 4 + (d > 1)) {
-        // The value is an integer below 10^14 and std::to_chars prints it exactly
-        // (2147483648, not the shortest 2147483600).
-        const auto v = static_cast<std::uint64_t>(std::bit_cast<float>(mag));
-        if (v < 100000000) {
-            const int n = digitCount(static_cast<std::uint32_t>(v));
-            store8(p, asciiDigits8(static_cast<std::uint32_t>(v)) >> (8 * (8 - n)));
-            return p + n;
-        }
-        const auto hi = static_cast<std::uint32_t>(v / 100000000);
-        const int n = digitCount(hi);   // hi < 10^6
-        store8(p, asciiDigits8(hi) >> (8 * (8 - n)));
-        store8(p + n, asciiDigits8(static_cast<std::uint32_t>(v % 100000000)));
-        return p + n + 8;
-    }
-    // The digits: a leading one written at p[0] when there are 9, then up to 8 in `reg`
-    // (the lowest byte first). The paths below store the lead digit unconditionally and
-    // overwrite it when there is none (fewer branches, measured faster).
-    const int lead = d == 9;
-    const std::uint32_t leadDigit = lead ? sig / 100000000 : 0;
-    const int n = d - lead;
-    const std::uint64_t reg = asciiDigits8(sig - leadDigit * 100000000) >> (8 * (8 - n));
-    if (e < 0) {
-        if (whole > 0) {   // the point inside the digits
-            p[0] = static_cast<char>('0' + leadDigit);
-            char* q = p + lead;
-            const int w = whole - lead;   // 0 <= w < n: at least one digit follows the point
-            store8(q, reg);
-            q[w] = '.';
-            store8(q + w + 1, reg >> (8 * w));
-            return q + n + 1;
-        }
-        if (-whole <= 2 + (d > 1)) {   // 0.000ddd
-            p[0] = '0';
-            p[1] = '.';
-            store8(p + 2, 0x3030303030303030ull);
-            char* q = p + 2 - whole;
-            q[0] = static_cast<char>('0' + leadDigit);
-            q += lead;
-            store8(q, reg);
-            return q + n;
-        }
-    }
-    // Scientific.
-    if (lead) {
-        p[0] = static_cast<char>('0' + leadDigit);
-        p[1] = '.';
-        store8(p + 2, reg);
-        p += 10;
-    } else {
-        p[0] = static_cast<char>(reg);
-        if (d > 1) {
-            p[1] = '.';
-            store8(p + 2, reg >> 8);
-            p += d + 1;
-        } else {
-            p += 1;
-        }
-    }
-    const int x = whole - 1;   // |x| <= 45
-    const int ax = x < 0 ? -x : x;
-    p[0] = 'e';
-    p[1] = x < 0 ? '-' : '+';
-    p[2] = static_cast<char>('0' + ax / 10);
-    p[3] = static_cast<char>('0' + ax % 10);
-    return p + 4;
-}
-
-}  // namespace
-
-// flatten: Dragonbox's to_decimal inlines into the printers (no call, no spills around it).
-[[gnu::flatten]] char* shortestFloatChars(char* p, float f) {
-    // tests/write checks it against std::to_chars.
-    const auto bits = std::bit_cast<std::uint32_t>(f);
-    const std::uint32_t mag = bits & 0x7fffffffu;
-    if (mag >= 0x7f800000u) [[unlikely]]
-        return nonFiniteChars(p, bits);
-    *p = '-';
-    p += bits >> 31;
-    if (mag == 0) {
-        *p = '0';
-        return p + 1;
-    }
-    return finiteChars(p, mag);
-}
-
-[[gnu::flatten]] char* putFloatChars(char* p, float f) {
-    const auto bits = std::bit_cast<std::uint32_t>(f);
-    const std::uint32_t mag = bits & 0x7fffffffu;
-    if (mag - 1 >= 0x7f7fffffu) {   // zero, infinity or NaN
-        if (mag == 0) {   // "-0" would read as the integer 0
-            if (bits >> 31) {
-                std::memcpy(p, "-0.0", 4);
-                return p + 4;
-            }
-            *p = '0';
-            return p + 1;
-        }
-        if (mag == 0x7f800000u) {
-            const char* s = bits >> 31 ? "-1e39" : "1e39";
-            std::size_t n = std::strlen(s);
-            std::memcpy(p, s, n);
-            return p + n;
-        }
-        return nonFiniteChars(p, bits);
-    }
-    *p = '-';
-    p += bits >> 31;
-    return finiteChars(p, mag);
-}
-
-char* putDoubleChars(char* p, double d) {
-    if (d == 0 && std::signbit(d)) {
-        std::memcpy(p, "-0.0", 4);
-        return p + 4;
-    }
-    if (std::isinf(d)) {
-        const char* s = d < 0 ? "-1e309" : "1e309";
-        std::size_t n = std::strlen(s);
-        std::memcpy(p, s, n);
-        return p + n;
-    }
-    return std::to_chars(p, p + 32, d).ptr;
-}
 
 namespace {
 
@@ -513,7 +332,7 @@ bool needsDouble(const NumberItem& item, float f, double& d) {
         if (!lex.valid || lex.count == 0) return false;
         if (!lex.tooLong && lex.count <= 6 && lex.exp >= -36 && lex.exp <= 38) return false;
         char fb[40];
-        char* fe = putFloatChars(fb, f);
+        char* fe = putFloat(fb, f);
         if (std::string_view(fb, static_cast<std::size_t>(fe - fb)) == item.lex) return false;
         if (!parseDouble(item.lex, v)) return false;
         if (static_cast<double>(f) == v) return false;
@@ -522,8 +341,8 @@ bool needsDouble(const NumberItem& item, float f, double& d) {
     }
     if (static_cast<float>(v) != f) return false;   // the reader's float must not change
     char fb[40], db[40];
-    char* fe = putFloatChars(fb, f);
-    char* de = putDoubleChars(db, v);
+    char* fe = putFloat(fb, f);
+    char* de = putDouble(db, v);
     if (equalDecimal(decompose(std::string_view(fb, static_cast<std::size_t>(fe - fb))),
                      decompose(std::string_view(db, static_cast<std::size_t>(de - db)))))
         return false;
@@ -620,11 +439,11 @@ bool normaliseReal(std::string_view lex, std::string& out) {
     float f = static_cast<float>(v);
     if (std::isinf(f) || std::isnan(f)) return false;
     char buf[40];
-    char* end = putFloatChars(buf, f);
+    char* end = putFloat(buf, f);
     std::string_view fs(buf, static_cast<std::size_t>(end - buf));
     if (!equalDecimal(dec, decompose(fs))) {
         if (dec.tooLong) return false;
-        end = putDoubleChars(buf, v);
+        end = putDouble(buf, v);
         fs = std::string_view(buf, static_cast<std::size_t>(end - buf));
         if (!equalDecimal(dec, decompose(fs))) return false;  // more digits than a double holds
     }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Number spelling helpers shared by the encoders and the formatter (private header).
+// What the encoders and the formatter need to keep a number's value when they respell it
+// (private header; the spellings are rib/spelling.hpp's).
 #pragma once
 
 #include <cstdint>
@@ -10,11 +11,6 @@
 
 namespace rib::detail {
 
-/// Writes the shortest round-trip spelling of `f` at `p` (room for 32 chars); returns the end.
-char* putFloatChars(char* p, float f);
-/// Exactly what std::to_chars(p, p + 32, f) writes (no special cases), only faster.
-char* shortestFloatChars(char* p, float f);
-char* putDoubleChars(char* p, double d);
 
 /// One number found in a Value's source bytes.
 struct NumberItem {

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "number_text.hpp"
+#include "rib/spelling.hpp"
 
 namespace rib {
 
@@ -39,48 +40,6 @@ void Encoder::setSink(ByteSink& sink) {
     m_failed = false;
 }
 
-std::string shortestFloat(float f) {
-    char buf[40];
-    char* e = detail::putFloatChars(buf, f);
-    return std::string(buf, e);
-}
-
-namespace {
-template <class Buf>
-void appendQuotedTo(Buf& out, std::string_view s) {
-    out.push_back('"');
-    std::size_t run = 0;   // start of the current run of bytes that need no escape
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        auto c = static_cast<unsigned char>(s[i]);
-        const char* esc = nullptr;
-        switch (c) {
-        case '"': esc = "\\\""; break;
-        case '\\': esc = "\\\\"; break;
-        case '\n': esc = "\\n"; break;
-        case '\r': esc = "\\r"; break;
-        case '\t': esc = "\\t"; break;
-        case '\b': esc = "\\b"; break;
-        case '\f': esc = "\\f"; break;
-        default:
-            if (c >= 0x20 && c != 0x7F && c != 0xFF) continue;
-        }
-        out.append(s.data() + run, i - run);
-        run = i + 1;
-        if (esc) {
-            out.append(esc);
-        } else {
-            char oct[4] = {'\\', static_cast<char>('0' + (c >> 6)), static_cast<char>('0' + ((c >> 3) & 7)),
-                           static_cast<char>('0' + (c & 7))};
-            out.append(oct, 4);
-        }
-    }
-    out.append(s.data() + run, s.size() - run);
-    out.push_back('"');
-}
-}  // namespace
-
-void appendQuoted(std::string& out, std::string_view s) { appendQuotedTo(out, s); }
-void appendQuoted(ByteBuffer& out, std::string_view s) { appendQuotedTo(out, s); }
 
 namespace {
 
@@ -160,7 +119,7 @@ bool floatArgument(const Call& c, std::size_t i) {
 
 void appendInt(ByteBuffer& out, std::int32_t v) {
     char* p = out.extend(12);
-    out.commit(std::to_chars(p, p + 12, v).ptr);
+    out.commit(putInt(p, v));
 }
 
 }  // namespace
@@ -190,8 +149,8 @@ bool appendAsciiFloats(ByteBuffer& out, SourceText* text, const Value& v, bool b
         if (k) *p++ = ' ';
         char* b = p;
         double d = 0;
-        nan |= std::isnan(v.floats[k]);
-        p = choice.needsDouble(k, d) ? detail::putDoubleChars(p, d) : detail::putFloatChars(p, v.floats[k]);
+        nan |= !hasRibSpelling(v.floats[k]);
+        p = choice.needsDouble(k, d) ? putDouble(p, d) : putFloat(p, v.floats[k]);
         if (k == 0) firstEnd = p;
         if (forceReal && !anyReal)
             anyReal = std::string_view(b, static_cast<std::size_t>(p - b)).find_first_of(".e") != std::string_view::npos;
@@ -218,7 +177,7 @@ bool appendAsciiValue(ByteBuffer& out, SourceText* text, const Value& v, bool ba
         *p++ = '[';
         for (std::size_t k = 0; k < v.ints.size(); ++k) {
             if (k) *p++ = ' ';
-            p = std::to_chars(p, p + 11, v.ints[k]).ptr;
+            p = putInt(p, v.ints[k]);
         }
         *p++ = ']';
         out.commit(p);

@@ -232,9 +232,4 @@ private:
     std::vector<bool> m_stringDefined;
 };
 
-/// Shortest round-trip spelling of a float (std::to_chars), as every writer prints it.
-std::string formatFloat(float f);
-/// `"..."` with `"`, `\` and control bytes escaped (§1.5 writer side).
-std::string quoteString(std::string_view s);
-
 }  // namespace rib

@@ -243,11 +243,5 @@ private:
     Encoder& m_encoder;
 };
 
-/// Shortest spelling of a float that reads back as the same float (std::to_chars).
-/// Infinities are written as ±1e39 (which reads back as infinity).
-std::string shortestFloat(float f);
-/// Appends a string literal with quotes and the writer-side escapes of §1.5.
-void appendQuoted(std::string& out, std::string_view s);
-void appendQuoted(ByteBuffer& out, std::string_view s);
 
 }  // namespace rib

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The writers' float printer (Dragonbox digits) is std::to_chars' shortest form, byte for byte.
+// The spelling module: the float printer (Dragonbox digits) is std::to_chars' shortest form, byte
+// for byte; RIB spellings of the values std::to_chars spells otherwise; strings.
 #include <catch2/catch.hpp>
 
 #include <bit>
@@ -10,7 +11,7 @@
 #include <limits>
 #include <string>
 
-#include "rib/write/writer.hpp"
+#include "rib/spelling.hpp"
 
 using namespace rib;
 
@@ -21,14 +22,14 @@ std::string toChars(float f) {
     return std::string(buf, std::to_chars(buf, buf + sizeof buf, f).ptr);
 }
 
-/// Counts the floats of [lo, hi) (bit patterns, step `step`) that shortestFloat spells
+/// Counts the floats of [lo, hi) (bit patterns, step `step`) that floatText spells
 /// differently from std::to_chars; -0 and infinities have their documented spellings.
 std::size_t mismatches(std::uint64_t lo, std::uint64_t hi, std::uint64_t step, std::string& first) {
     std::size_t bad = 0;
     for (std::uint64_t b = lo; b < hi; b += step) {
         const float f = std::bit_cast<float>(static_cast<std::uint32_t>(b));
         if (std::isinf(f) || std::isnan(f) || (f == 0 && std::signbit(f))) continue;
-        const std::string want = toChars(f), got = shortestFloat(f);
+        const std::string want = toChars(f), got = floatText(f);
         if (want != got) {
             if (!bad) first = std::to_string(b) + ": " + got + " != " + want;
             ++bad;
@@ -50,7 +51,7 @@ std::size_t around(float f, std::uint32_t radius, std::string& first) {
 
 }  // namespace
 
-TEST_CASE("float text: shortest spellings equal std::to_chars", "[write][float]") {
+TEST_CASE("float text: shortest spellings equal std::to_chars", "[spelling][float]") {
     std::string first;
     // A spread over every exponent, signs included (about 4 million floats).
     CHECK(mismatches(0, std::uint64_t{1} << 32, 1021, first) == 0);
@@ -66,19 +67,19 @@ TEST_CASE("float text: shortest spellings equal std::to_chars", "[write][float]"
         CHECK(mismatches((b | 0x80000000u) - 20000, (b | 0x80000000u) + 20000, 1, first) == 0);
     }
     CHECK(first == "");
-    CHECK(shortestFloat(2147483648.0f) == "2147483648");
-    CHECK(shortestFloat(1e-5f) == "1e-05");
-    CHECK(shortestFloat(0.0001f) == "1e-04");
-    CHECK(shortestFloat(0.001f) == "0.001");
-    CHECK(shortestFloat(1.5e20f) == "1.5e+20");
-    CHECK(shortestFloat(123456.0f) == "123456");
-    CHECK(shortestFloat(-0.0f) == "-0.0");
-    CHECK(shortestFloat(std::numeric_limits<float>::denorm_min()) == "1e-45");
-    CHECK(shortestFloat(std::numeric_limits<float>::max()) == "3.4028235e+38");
-    CHECK(shortestFloat(-std::numeric_limits<float>::infinity()) == "-1e39");
+    CHECK(floatText(2147483648.0f) == "2147483648");
+    CHECK(floatText(1e-5f) == "1e-05");
+    CHECK(floatText(0.0001f) == "1e-04");
+    CHECK(floatText(0.001f) == "0.001");
+    CHECK(floatText(1.5e20f) == "1.5e+20");
+    CHECK(floatText(123456.0f) == "123456");
+    CHECK(floatText(-0.0f) == "-0.0");
+    CHECK(floatText(std::numeric_limits<float>::denorm_min()) == "1e-45");
+    CHECK(floatText(std::numeric_limits<float>::max()) == "3.4028235e+38");
+    CHECK(floatText(-std::numeric_limits<float>::infinity()) == "-1e39");
 }
 
-TEST_CASE("float text: dense sweeps where the printer's paths meet", "[write][float]") {
+TEST_CASE("float text: dense sweeps where the printer's paths meet", "[spelling][float]") {
     std::string first;
     // Every float with a second stride (odd, so every mantissa bit and both signs vary),
     // and every subnormal with a stride.
@@ -120,17 +121,45 @@ TEST_CASE("float text: dense sweeps where the printer's paths meet", "[write][fl
     }
     CHECK(first == "");
     // Spellings on each side of the switch, as std::to_chars writes them.
-    CHECK(shortestFloat(10000.0f) == "10000");
-    CHECK(shortestFloat(100000.0f) == "1e+05");
-    CHECK(shortestFloat(1200000.0f) == "1200000");
-    CHECK(shortestFloat(12000000.0f) == "1.2e+07");
-    CHECK(shortestFloat(123456790000000.0f) == "1.2345679e+14");
-    CHECK(shortestFloat(1234568085504.0f) == "1234568085504");   // digits 12345681e5, printed exactly
-    CHECK(shortestFloat(0.00012f) == "0.00012");
-    CHECK(shortestFloat(0.000012f) == "1.2e-05");
-    CHECK(shortestFloat(0.12345679f) == "0.12345679");
-    CHECK(shortestFloat(1.2345679f) == "1.2345679");
-    CHECK(shortestFloat(-12345.679f) == "-12345.679");
-    CHECK(shortestFloat(123456789.0f) == "123456792");
-    CHECK(shortestFloat(std::numeric_limits<float>::min()) == "1.1754944e-38");
+    CHECK(floatText(10000.0f) == "10000");
+    CHECK(floatText(100000.0f) == "1e+05");
+    CHECK(floatText(1200000.0f) == "1200000");
+    CHECK(floatText(12000000.0f) == "1.2e+07");
+    CHECK(floatText(123456790000000.0f) == "1.2345679e+14");
+    CHECK(floatText(1234568085504.0f) == "1234568085504");   // digits 12345681e5, printed exactly
+    CHECK(floatText(0.00012f) == "0.00012");
+    CHECK(floatText(0.000012f) == "1.2e-05");
+    CHECK(floatText(0.12345679f) == "0.12345679");
+    CHECK(floatText(1.2345679f) == "1.2345679");
+    CHECK(floatText(-12345.679f) == "-12345.679");
+    CHECK(floatText(123456789.0f) == "123456792");
+    CHECK(floatText(std::numeric_limits<float>::min()) == "1.1754944e-38");
+}
+
+TEST_CASE("RIB spellings: reals stay reals, infinities read back, one decision for floats and doubles", "[spelling]") {
+    const float inf = std::numeric_limits<float>::infinity();
+    CHECK(floatText(1.0f) == "1");
+    CHECK(realText(1.0f) == "1.0");
+    CHECK(realText(-0.0f) == "-0.0");
+    CHECK(realText(1e20f) == "1e+20");
+    CHECK(realText(0.5f) == "0.5");
+    CHECK(realText(inf) == "1e39");   // not `inf`, which no RIB reader takes
+    CHECK(realText(-inf) == "-1e39");
+    CHECK(doubleText(std::numeric_limits<double>::infinity()) == "1e39");
+    CHECK(doubleText(-std::numeric_limits<double>::infinity()) == "-1e39");
+    CHECK(doubleText(-0.0) == "-0.0");
+    CHECK(doubleText(0.1) == "0.1");
+    CHECK(intText(-2147483647 - 1) == "-2147483648");
+    CHECK_FALSE(hasRibSpelling(std::numeric_limits<float>::quiet_NaN()));
+    CHECK(hasRibSpelling(inf));
+    // 1e39 is beyond the float range: it reads back as the infinity it was written for.
+    CHECK(std::strtof("1e39", nullptr) == inf);
+    CHECK(std::strtof("-1e39", nullptr) == -inf);
+}
+
+TEST_CASE("RIB strings: quotes, backslashes, controls, DEL and byte 0377 escaped", "[spelling]") {
+    CHECK(quoted(std::string_view("a\"b\\c\n\t\x01\x7f\xff\xc3\xa9", 12)) ==
+          "\"a\\\"b\\\\c\\n\\t\\001\\177\\377\xc3\xa9\"");
+    CHECK(quoted("") == "\"\"");
+    CHECK(quoted(std::string_view("\0\r\b\f", 4)) == "\"\\000\\r\\b\\f\"");
 }
