@@ -3,6 +3,9 @@
 # Regenerates corpus/expected/shared-corpus.ribcheck.txt: ribcheck over every file of the
 # shared corpus (../shared/corpus/rib), paths relative to it, plus the exit status. Run it
 # after a deliberate change to the rules, review `git diff corpus/expected`, commit.
+# A transcript with an error whose (file, rule) is not in
+# corpus/expected/shared-corpus.allowed-errors.tsv is refused (left as <out>.rejected):
+# a new error is reviewed and added to that list with its reason first.
 #
 # usage: tests/check/approve.sh [path/to/ribcheck]
 set -eu
@@ -22,5 +25,10 @@ set +e
 status=$?
 set -e
 echo "# exit status: $status" >> "$tmp"
+if ! "$root/tests/check/check_allowed_errors.sh" "$tmp"; then
+    mv "$tmp" "$out.rejected"
+    echo "approve.sh: not approved; the transcript is $out.rejected" >&2
+    exit 1
+fi
 mv "$tmp" "$out"
 echo "approve.sh: wrote $out ($(grep -c ': error: ' "$out") errors, $(grep -c ': warning: ' "$out") warnings)"

@@ -6,3 +6,9 @@ if(TARGET check_tests AND TARGET ribcheck)
   target_link_libraries(check_tests PRIVATE librib::tool_common nlohmann_json::nlohmann_json)
   target_compile_definitions(check_tests PRIVATE RIBCHECK_EXE="$<TARGET_FILE:ribcheck>")
 endif()
+
+# The approved shared-corpus transcript holds only reviewed errors (runs without the corpus:
+# it reads the committed files).
+add_test(NAME "check_tests: the approved shared-corpus transcript has only allow-listed errors"
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_allowed_errors.sh
+          ${PROJECT_SOURCE_DIR}/corpus/expected/shared-corpus.ribcheck.txt)
