@@ -346,3 +346,22 @@ TEST_CASE("ArchiveSearch: candidates in order", "[parser][archive]") {
                                                   "/opt/x/f.rib"});
     CHECK(s.candidates("/abs.rib", "/scene/main.rib") == std::vector<std::filesystem::path>{"/abs.rib"});
 }
+
+TEST_CASE("repeats of one finding are grouped per request, across its lines", "[parser][diagnostics]") {
+    // 100 out-of-range values of one request on 100 lines, then one in the next request.
+    std::string text = "Points \"P\" [\n";
+    for (int i = 0; i < 100; ++i) text += "1e39 0 0\n";
+    text += "]\nPoints \"P\" [1e39 0 0]\n";
+    SourceManager sources;
+    const FileId f = sources.addMemory("mesh.rib", text);
+    CollectingSink sink;
+    DiagnosticEngine engine(sink, sources);
+    test::RecordingHandler h;
+    parse(sources, f, h, engine);
+    REQUIRE(sink.diagnostics.size() == DiagnosticEngine::kRepeatsShown + 2);
+    CHECK(sink.diagnostics[DiagnosticEngine::kRepeatsShown].message ==
+          "more [number-out-of-range] findings in this request are counted but not shown");
+    CHECK(sink.diagnostics.back().range.line == 103);   // the next request starts afresh
+    CHECK(engine.count(DiagCode::NumberOutOfRange) == 101);
+    CHECK(engine.warningCount() == 101);
+}

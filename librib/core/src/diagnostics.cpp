@@ -102,6 +102,15 @@ std::span<const DiagInfo> allDiags() { return kDiags; }
 
 namespace {
 
+/// This thread's request marks (RequestMarks): parses under way, and the current request.
+struct Marks {
+    int depth = 0;
+    std::uint64_t request = 0;
+    FileId file = kNoFile;      // where the current request starts
+    std::uint64_t begin = 0;
+};
+thread_local Marks t_marks;
+
 constexpr std::string_view kEllipsis = "\u2026";
 
 bool isContinuationByte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
@@ -133,6 +142,23 @@ std::string displayMessage(std::string& message) {
 }
 
 }  // namespace
+
+RequestMarks::RequestMarks() : m_outerFile(t_marks.file), m_outerBegin(t_marks.begin) {
+    ++t_marks.depth;
+    ++t_marks.request;
+}
+RequestMarks::~RequestMarks() {
+    // What follows is no part of the parse's last request: the enclosing one, if any.
+    --t_marks.depth;
+    ++t_marks.request;
+    t_marks.file = m_outerFile;
+    t_marks.begin = m_outerBegin;
+}
+void RequestMarks::next(FileId file, std::uint64_t begin) {
+    ++t_marks.request;
+    t_marks.file = file;
+    t_marks.begin = begin;
+}
 
 std::optional<Snippet> snippetOf(const SourceManager& sources, const SourceRange& range) {
     if (!range.valid() || range.isBinary()) return std::nullopt;
@@ -200,19 +226,23 @@ void DiagnosticEngine::report(Diagnostic d) {
     if (m_werror && d.severity == Severity::Warning) d.severity = Severity::Error;
     if (d.severity >= Severity::Error) ++m_errors;
     else if (d.severity == Severity::Warning) ++m_warnings;
-    if (c < m_onLine.size() && d.range.valid() && !d.range.isBinary()) {
-        // One bad value repeated along a mesh line would otherwise print once per value.
-        if (d.range.file != m_lineFile || d.range.line != m_line) {
+    const bool inRequest = t_marks.depth > 0 && d.range.file == t_marks.file && d.range.begin >= t_marks.begin;
+    if (c < m_onLine.size() && d.range.valid() && (inRequest || !d.range.isBinary())) {
+        // One bad value repeated along a mesh would otherwise print once per value.
+        const std::uint64_t key = inRequest ? (t_marks.request << 1 | 1) : std::uint64_t{d.range.line} << 1;
+        const auto group = static_cast<std::uint32_t>(key ^ (key >> 32));
+        if (d.range.file != m_lineFile || group != m_line) {
             for (DiagCode k : m_onLineCodes) m_onLine[static_cast<std::size_t>(k)] = 0;
             m_onLineCodes.clear();
             m_lineFile = d.range.file;
-            m_line = d.range.line;
+            m_line = group;
         }
         const std::uint32_t seen = m_onLine[c]++;
         if (seen == 0) m_onLineCodes.push_back(d.code);
         if (seen > kRepeatsShown) return;
         if (seen == kRepeatsShown) {
-            d.message = "more [" + std::string(diagInfo(d.code).id) + "] findings on this line are counted but not shown";
+            d.message = "more [" + std::string(diagInfo(d.code).id) + "] findings " +
+                        (inRequest ? "in this request" : "on this line") + " are counted but not shown";
             d.notes.clear();
         }
     }

@@ -304,6 +304,7 @@ void Parser::parseFile(FileId file, const SourceRange& includedFrom, bool top) {
                 lexer.clearScratch();
                 lexer.setKeepFrom(t.begin);
                 requestStart = t.begin;
+                RequestMarks::next(file, t.begin);
                 strayReported = false;
                 if (!t.knownRequest) {
                     std::string name(lexer.nameText(t));
@@ -325,6 +326,7 @@ void Parser::parseFile(FileId file, const SourceRange& includedFrom, bool top) {
                     lexer.clearScratch();
                     lexer.setKeepFrom(t.begin);
                     requestStart = t.begin;
+                    RequestMarks::next(file, t.begin);
                     report(t.error, t.range(file), lexer.errorMessage(t));
                     b.startUnknown();
                     continue;
@@ -395,6 +397,7 @@ done:
 bool parse(SourceManager& sources, FileId file, RequestHandler& handler, DiagnosticEngine& diags,
            const ParseOptions& options) {
     const std::size_t before = diags.errorCount();
+    const RequestMarks marks;   // repeats of one finding are grouped per request
     Parser p(sources, handler, diags, options);
     p.parseFile(file, SourceRange{}, true);
     return diags.errorCount() == before;

@@ -99,8 +99,9 @@ public:
 /// What library code talks to: fills in default severities and snippets, applies the
 /// severity overrides and counts, and keeps the output readable on any input: messages are
 /// escaped (appendDisplayText) and cut at kMaxMessageBytes, and after kRepeatsShown reports
-/// of one code on one source line the rest are counted but not passed to the sink (one
-/// report says so). Not thread-safe; use one per thread.
+/// of one code in one request (while a parse marks requests, RequestMarks; otherwise on one
+/// source line) the rest are counted but not passed to the sink (one report says so).
+/// Not thread-safe; use one per thread.
 class DiagnosticEngine {
 public:
     DiagnosticEngine(DiagnosticSink& sink, const SourceManager& sources);
@@ -113,7 +114,7 @@ public:
 
     /// Longest message passed to the sink (longer ones end in `…`).
     static constexpr std::size_t kMaxMessageBytes = 1024;
-    /// Reports of one code on one source line shown before the rest are held back.
+    /// Reports of one code in one request (or line) shown before the rest are held back.
     static constexpr std::uint32_t kRepeatsShown = 8;
 
     std::size_t errorCount() const { return m_errors; }
@@ -131,7 +132,8 @@ private:
     const SourceManager& m_sources;
     std::vector<std::uint8_t> m_override;   // per code: 0 = default, 1 + Severity, 255 = off
     std::vector<std::uint32_t> m_perCode;
-    // Reports per code on the line of the last report (file, line), for kRepeatsShown.
+    // Reports per code in the group of the last report, for kRepeatsShown: its file and
+    // its request (RequestMarks) or line, folded into m_line.
     std::vector<std::uint32_t> m_onLine;
     std::vector<DiagCode> m_onLineCodes;   // the codes m_onLine counts, to reset them
     FileId m_lineFile = kNoFile;
@@ -139,6 +141,25 @@ private:
     std::size_t m_errors = 0;
     std::size_t m_warnings = 0;
     bool m_werror = false;
+};
+
+/// Request boundaries for the engines of this thread, so that repeats are grouped per
+/// request even when one request spans many lines (a mesh with one vertex per line). The
+/// parser holds a RequestMarks for the duration of a parse and calls next() where each
+/// request starts (its file and byte offset). A finding inside the current request is
+/// grouped with the request's others; one elsewhere (an unused Declare reported at the end,
+/// importers feeding the validator) is grouped by its source line.
+class RequestMarks {
+public:
+    RequestMarks();
+    ~RequestMarks();
+    RequestMarks(const RequestMarks&) = delete;
+    RequestMarks& operator=(const RequestMarks&) = delete;
+    static void next(FileId file, std::uint64_t begin);
+
+private:
+    FileId m_outerFile;   // the request of an enclosing parse, restored at the end
+    std::uint64_t m_outerBegin;
 };
 
 /// Keeps every diagnostic (tests, and tools that sort or serialise them later).
