@@ -47,7 +47,9 @@ endfunction()
 # librib_add_test_suite(<name> DIR <dir> DEPS ...): one Catch2 executable per module,
 # built from every <dir>/*.test.cpp, with each TEST_CASE registered in CTest. A name that
 # CTest cannot pass back to Catch2 intact (CMake splits lists at ';') would match no test
-# and pass silently: -w NoTests makes such a run fail instead.
+# and pass silently: -w NoTests makes such a run fail instead. A test that cannot run (the
+# shared corpus absent) exits 77 and shows as skipped (tests/support/corpus.hpp; the
+# environment variable tells it that CTest runs it, one test case per process).
 function(librib_add_test_suite name)
   cmake_parse_arguments(ARG "" "DIR" "DEPS;EXTRA_SOURCES" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${ARG_DIR}/*.test.cpp)
@@ -60,5 +62,6 @@ function(librib_add_test_suite name)
     TEST_PREFIX "${name}: "
     EXTRA_ARGS -w NoTests
     PROPERTIES ENVIRONMENT "LIBRIB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      SKIP_RETURN_CODE 77
     DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -190,6 +190,29 @@ TEST_CASE("SARIF fingerprints do not depend on line numbers", "[tool][sarif]") {
     CHECK(fp("a.rib") != fp("b.rib"));   // the file is part of the identity
 }
 
+TEST_CASE("every ribcheck format escapes control bytes and invalid UTF-8 from the input", "[tool]") {
+    TempDir t("ribcheck-escapes");
+    // ESC ] ... BEL retitles a terminal, ESC [2J clears it; \303( is not UTF-8.
+    std::ofstream(t.path / "e.rib", std::ios::binary) << "WorldBegin\nShadingInterpolation \"\x1b]0;x\x07\x1b[2J\xc3(\"\nWorldEnd\n";
+    const std::string shown = "'\\x1B]0;x\\x07\\x1B[2J\\xC3('";
+    for (const char* format : {"text", "json", "sarif", "github"}) {
+        INFO(format);
+        const Run r = ribcheck(std::string("--format ") + format + " e.rib", t.path);
+        CHECK(r.status == 1);
+        CHECK(r.out.find_first_of("\x1b\x07") == std::string::npos);
+        CHECK(r.out.find("\xc3(") == std::string::npos);
+        if (std::string_view(format) == "json" || std::string_view(format) == "sarif") {
+            const auto j = nlohmann::json::parse(r.out);   // valid JSON, so valid UTF-8
+            const std::string message = std::string_view(format) == "json"
+                                            ? j["diagnostics"][0]["message"].get<std::string>()
+                                            : j["runs"][0]["results"][0]["message"]["text"].get<std::string>();
+            CHECK(message.rfind(shown, 0) == 0);
+        } else {
+            CHECK(r.out.find(shown) != std::string::npos);
+        }
+    }
+}
+
 TEST_CASE("ribcheck --format github", "[tool]") {
     const Run r = ribcheck("--format github 242_bad_out-of-range.rib 290_bad_motion-times.rib", checkCorpus());
     CHECK(r.status == 1);

@@ -55,15 +55,27 @@ TEST_CASE("RawBuffer grows keeping its prefix, never shrinks, and moves", "[buff
     CHECK(other.data()[(3u << 20) - 1] == 42);
 }
 
-TEST_CASE("adviseHugePages accepts any range", "[buffer]") {
-    std::vector<char> small(100);
+TEST_CASE("adviseHugePages accepts any range and keeps its contents", "[buffer]") {
+    // Advice must never discard or move data (MADV_DONTNEED or a remap would zero it).
+    const auto pattern = [](std::size_t k) { return static_cast<unsigned char>(k * 131 + 7); };
+    const auto intact = [&](const unsigned char* p, std::size_t n) {
+        std::size_t wrong = 0;
+        for (std::size_t k = 0; k < n; ++k) wrong += p[k] != pattern(k);
+        return wrong;
+    };
+    std::vector<unsigned char> small(100);
+    for (std::size_t k = 0; k < small.size(); ++k) small[k] = pattern(k);
     adviseHugePages(small.data(), small.size());   // no whole huge page inside: nothing to do
+    CHECK(intact(small.data(), small.size()) == 0);
     adviseHugePages(nullptr, 0);
-    void* big = allocateBufferMemory(std::size_t{4} << 20);
-    adviseHugePages(big, std::size_t{4} << 20);
-    static_cast<char*>(big)[0] = 1;
-    CHECK(static_cast<char*>(big)[0] == 1);
-    releaseBufferMemory(big, std::size_t{4} << 20);
+    const std::size_t bytes = std::size_t{4} << 20;
+    auto* big = static_cast<unsigned char*>(allocateBufferMemory(bytes));
+    REQUIRE(big != nullptr);
+    for (std::size_t k = 0; k < bytes; ++k) big[k] = pattern(k);
+    adviseHugePages(big, bytes);
+    adviseHugePages(big + 12345, bytes - 12345);   // unaligned start and length
+    CHECK(intact(big, bytes) == 0);
+    releaseBufferMemory(big, bytes);
 }
 
 #if !defined(__SANITIZE_ADDRESS__)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "corpus.hpp"
 #include "import_util.hpp"
 
 using rib::DiagCode;
@@ -55,10 +56,7 @@ TEST_CASE("OBJ groups, materials, concave n-gon, negative indices, split normals
 }
 
 TEST_CASE("OBJ concave faces triangulated on request", "[import][obj]") {
-    if (!rib::import::objCanTriangulate()) {
-        WARN("rib_geom not built; skipping");
-        return;
-    }
+    if (!rib::import::objCanTriangulate()) LIBRIB_SKIP_TEST("rib_geom is not built");
     rib::import::ObjOptions opt;
     opt.triangulateConcave = true;
     auto r = runObj(importCorpus("features.obj"), opt);

@@ -111,13 +111,19 @@ TEST_CASE("shared corpus: files known to be broken keep their good requests", "[
 
 TEST_CASE("shared corpus: ReadArchive followed through the corpus directories", "[corpus][archive]") {
     LIBRIB_REQUIRE_SHARED_CORPUS();
-    // Archives that do not exist in the corpus are reported where they are named.
+    // Archives that do not exist in the corpus are reported where they are named (the same
+    // positions as in ribcheck's transcript), and no other file has an archive error.
     const std::map<std::string, V> missing = {
         // `${MATDIR}/m_shading.rib` (line 108) needs renderer variables: passed on, silently.
         {"rfm21_materialSample/materialSample_v1.rib", {"archive-not-found 8:13"}},
         // `buddha.zip!buddha.rib`: the zip itself is missing.
         {"ncca_lighting/rgb.rib", {"archive-not-found 36:16"}},
-        {"aqsis_Bug1471457.rib", {}},
+        {"aqsis_Bug1471457.rib", {"archive-not-found 35:17"}},   // `pointlight`
+        // The search-path test names `target`, which is in none of its search paths.
+        {"affine_readrib_searchtest.rib", {"archive-not-found 13:13"}},
+        // `include.rib` is missing; `mymodel.rib` (162:33) is a DelayedReadArchive, which
+        // the parser does not follow (ribcheck reports it).
+        {"cgkit_riout_ref.rib", {"archive-not-found 119:13"}},
     };
     for (const auto& f : test::sharedRibFiles()) {
         const std::string rel = corpusName(f);
@@ -127,8 +133,9 @@ TEST_CASE("shared corpus: ReadArchive followed through the corpus directories", 
         std::vector<std::string> archiveErrors, other;
         for (const auto& e : r.errors) (e.find("archive-") != std::string::npos ? archiveErrors : other).push_back(e);
         CHECK(other.empty());
-        auto it = missing.find(rel);
-        if (it != missing.end() && !it->second.empty()) CHECK(archiveErrors == it->second);
+        // Every file: exactly the listed archive errors, none for a file not listed.
+        const auto it = missing.find(rel);
+        CHECK(archiveErrors == (it == missing.end() ? V{} : it->second));
     }
     // The gzip chain gzr.rib -> gzr1.rib -> ... -> gzr14.rib, each gzip named .rib: the
     // "# LINE n" comments count up 0..28 when the archives are followed in place.

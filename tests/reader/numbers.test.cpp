@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "corpus.hpp"
 #include "reader_helpers.hpp"
 
 using namespace rib;
@@ -82,12 +83,12 @@ TEST_CASE("conversion does not depend on the C locale", "[numbers]") {
     const char* old = std::setlocale(LC_NUMERIC, nullptr);
     std::string saved = old ? old : "C";
     // A locale with ',' as decimal separator, if installed; the test is meaningful only then.
-    bool switched = std::setlocale(LC_NUMERIC, "de_DE.UTF-8") != nullptr ||
-                    std::setlocale(LC_NUMERIC, "fr_FR.UTF-8") != nullptr;
+    const bool switched = std::setlocale(LC_NUMERIC, "de_DE.UTF-8") != nullptr ||
+                          std::setlocale(LC_NUMERIC, "fr_FR.UTF-8") != nullptr;
+    if (!switched) LIBRIB_SKIP_TEST("no comma-decimal locale (de_DE.UTF-8, fr_FR.UTF-8) is installed");
     auto p = test::parseText("Translate 0.5 1.25e1 -.75\n");
     std::setlocale(LC_NUMERIC, saved.c_str());
     CHECK(p.lines == std::vector<std::string>{"Translate f:0.5 f:12.5 f:-0.75"});
-    if (!switched) WARN("no comma-decimal locale installed; checked in the C locale only");
 }
 
 namespace {

@@ -1,13 +1,42 @@
 // SPDX-License-Identifier: Apache-2.0
 // Every scene of the shared corpus builds and renders without a crash and without a
-// non-finite pixel (first frame, coarse tessellation, a small crop, 1 sample: a smoke run).
+// non-finite pixel (first frame, coarse tessellation, a small crop, 1 sample: a smoke run),
+// reporting no error ribcheck does not report for the same file.
 #include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
 
 #include "corpus.hpp"
 #include "render_support.hpp"
 
+namespace {
+
+/// (file, rule) errors ribcheck reports on the shared corpus, reviewed:
+/// corpus/expected/shared-corpus.allowed-errors.tsv.
+std::map<std::string, std::set<std::string>> allowedErrors() {
+    std::map<std::string, std::set<std::string>> out;
+    std::istringstream in(rib::test::readFile(rib::test::projectCorpus() / "expected" / "shared-corpus.allowed-errors.tsv"));
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        const auto a = line.find('\t'), b = line.find('\t', a + 1);
+        if (a == std::string::npos) continue;
+        out[line.substr(0, a)].insert(line.substr(a + 1, b == std::string::npos ? b : b - a - 1));
+    }
+    return out;
+}
+
+}  // namespace
+
 TEST_CASE("every shared corpus scene renders (smoke run)", "[render][corpus]") {
     LIBRIB_REQUIRE_SHARED_CORPUS();
+    const auto allowed = allowedErrors();
+    REQUIRE(allowed.size() > 10);
     int files = 0, rendered = 0;
     for (const auto& path : rib::test::sharedRibFiles()) {
         rib::SourceManager sources;
@@ -40,8 +69,19 @@ TEST_CASE("every shared corpus scene renders (smoke run)", "[render][corpus]") {
         });
         rib::parse(sources, *id, builder, diags);
         builder.finish();
-        INFO(path.string());
+        const std::string rel = std::filesystem::relative(path, rib::test::sharedCorpus() / "rib").generic_string();
+        INFO(rel);
         CHECK(ok);
+        // The renderer's errors are ribcheck's: the same rules for the same file (its
+        // archive error has its own id), nothing ribcheck passes.
+        const auto it = allowed.find(rel);
+        for (const rib::Diagnostic& d : sink.diagnostics) {
+            if (d.severity < rib::Severity::Error) continue;
+            std::string rule(rib::diagInfo(d.code).id);
+            if (d.code == rib::DiagCode::RenderArchiveNotFound) rule = "archive-not-found";
+            INFO(rule << ": " << d.message);
+            CHECK((it != allowed.end() && it->second.count(rule)));
+        }
     }
     CHECK(files > 100);
     CHECK(rendered > 100);

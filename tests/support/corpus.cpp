@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <iterator>
+#include <string_view>
 
 namespace rib::test {
 
@@ -17,6 +19,17 @@ std::filesystem::path sharedCorpus() {
 bool hasSharedCorpus() {
     std::error_code ec;
     return std::filesystem::is_directory(sharedCorpus() / "rib", ec);
+}
+
+bool sharedCorpusExpected() {
+    const char* ci = std::getenv("CI");
+    return ci && std::string_view(ci) == "true";
+}
+
+void exitSkippedUnderCTest(const std::string& why) {
+    if (!std::getenv("LIBRIB_SOURCE_DIR")) return;
+    std::cout << "SKIPPED: " << why << std::endl;
+    std::exit(kSkipReturnCode);
 }
 
 std::filesystem::path projectCorpus() { return std::filesystem::path(LIBRIB_SOURCE_DIR) / "corpus"; }

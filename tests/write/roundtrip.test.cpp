@@ -3,6 +3,8 @@
 // ASCII <-> binary conversions keep the request stream bit-exact; binary is deterministic.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <sstream>
 #include <vector>
 
@@ -117,7 +119,13 @@ TEST_CASE("corpus: binary files written by other tools convert to the requests o
         const Transcript fromBinary = transcribe(binary, false);
         CHECK(fromBinary.errors == 0);
         const std::string asText = convert(binary, false);
-        CHECK(asText.find('\x80') == std::string::npos);   // plain ASCII
+        // Plain ASCII: no byte a reader could take for a binary token (0200-0377), and
+        // no control byte but line breaks and tabs (strings are escaped).
+        const auto binaryOrControl = std::count_if(asText.begin(), asText.end(), [](char ch) {
+            const auto c = static_cast<unsigned char>(ch);
+            return c >= 0x7F || (c < 0x20 && c != '\n' && c != '\t');
+        });
+        CHECK(binaryOrControl == 0);
         const Transcript converted = transcribe(asText, false);
         CHECK(converted.errors == 0);
         CHECK(converted.text == fromBinary.text);
