@@ -193,11 +193,12 @@ TEST_CASE("SARIF fingerprints do not depend on line numbers", "[tool][sarif]") {
 TEST_CASE("every ribcheck format escapes control bytes and invalid UTF-8 from the input", "[tool]") {
     TempDir t("ribcheck-escapes");
     // ESC ] ... BEL retitles a terminal, ESC [2J clears it; \303( is not UTF-8.
-    std::ofstream(t.path / "e.rib", std::ios::binary) << "WorldBegin\nShadingInterpolation \"\x1b]0;x\x07\x1b[2J\xc3(\"\nWorldEnd\n";
+    // The file name holds an ESC too.
+    std::ofstream(t.path / "e\x1b.rib", std::ios::binary) << "WorldBegin\nShadingInterpolation \"\x1b]0;x\x07\x1b[2J\xc3(\"\nWorldEnd\n";
     const std::string shown = "'\\x1B]0;x\\x07\\x1B[2J\\xC3('";
     for (const char* format : {"text", "json", "sarif", "github"}) {
         INFO(format);
-        const Run r = ribcheck(std::string("--format ") + format + " e.rib", t.path);
+        const Run r = ribcheck(std::string("--format ") + format + " " + quote("e\x1b.rib"), t.path);
         CHECK(r.status == 1);
         CHECK(r.out.find_first_of("\x1b\x07") == std::string::npos);
         CHECK(r.out.find("\xc3(") == std::string::npos);
@@ -207,8 +208,15 @@ TEST_CASE("every ribcheck format escapes control bytes and invalid UTF-8 from th
                                             ? j["diagnostics"][0]["message"].get<std::string>()
                                             : j["runs"][0]["results"][0]["message"]["text"].get<std::string>();
             CHECK(message.rfind(shown, 0) == 0);
+            if (std::string_view(format) == "sarif") {
+                CHECK(j["runs"][0]["results"][0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"] ==
+                      "e%1B.rib");
+            } else {
+                CHECK(j["diagnostics"][0]["location"]["file"] == "e\\x1B.rib");
+            }
         } else {
             CHECK(r.out.find(shown) != std::string::npos);
+            CHECK(r.out.find("e\\x1B.rib") != std::string::npos);
         }
     }
 }

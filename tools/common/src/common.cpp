@@ -62,9 +62,34 @@ bool writeFileAtomically(const std::filesystem::path& target, std::string_view b
     return true;
 }
 
+namespace {
+
+/// A relative URI reference (RFC 3986) for a file name: forward slashes, escapes.
+std::string toUri(std::string_view file) {
+    std::string out;
+    for (char ch : file) {
+        const unsigned char c = static_cast<unsigned char>(ch);
+        if (ch == '\\') out += '/';
+        else if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                 ch == '/' || ch == '.' || ch == '-' || ch == '_' || ch == '~')
+            out += ch;
+        else {
+            static const char* hex = "0123456789ABCDEF";
+            out += '%';
+            out += hex[c >> 4];
+            out += hex[c & 15];
+        }
+    }
+    if (out.rfind("./", 0) == 0) out.erase(0, 2);
+    return out;
+}
+
+}  // namespace
+
 RecordLocation toRecordLocation(const SourceManager& sources, const SourceRange& range) {
     RecordLocation loc;
     loc.file = displayText(sources.name(range.file));   // a file name is input too
+    loc.uri = toUri(sources.name(range.file));          // percent-encodes the name's own bytes
     loc.line = range.line;
     loc.column = range.column;
     loc.offset = range.begin;
@@ -121,26 +146,6 @@ std::string_view sarifLevel(Severity s) {
     return "error";
 }
 
-/// A relative URI reference (RFC 3986) for a file name: forward slashes, escapes.
-std::string toUri(std::string_view file) {
-    std::string out;
-    for (char ch : file) {
-        const unsigned char c = static_cast<unsigned char>(ch);
-        if (ch == '\\') out += '/';
-        else if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                 ch == '/' || ch == '.' || ch == '-' || ch == '_' || ch == '~')
-            out += ch;
-        else {
-            static const char* hex = "0123456789ABCDEF";
-            out += '%';
-            out += hex[c >> 4];
-            out += hex[c & 15];
-        }
-    }
-    if (out.rfind("./", 0) == 0) out.erase(0, 2);
-    return out;
-}
-
 nlohmann::json sarifLocation(const RecordLocation& l) {
     nlohmann::json region;
     if (l.binary()) {
@@ -152,7 +157,7 @@ nlohmann::json sarifLocation(const RecordLocation& l) {
         if (l.endColumn > l.column) region["endColumn"] = l.endColumn;
     }
     nlohmann::json loc;
-    loc["physicalLocation"]["artifactLocation"]["uri"] = toUri(l.file);
+    loc["physicalLocation"]["artifactLocation"]["uri"] = l.uri;
     loc["physicalLocation"]["region"] = region;
     return loc;
 }
@@ -274,7 +279,7 @@ void writeSarif(std::ostream& os, const std::vector<DiagnosticRecord>& records, 
         if (auto it = ruleIndex.find(rec.code); it != ruleIndex.end()) r["ruleIndex"] = it->second;
         r["level"] = sarifLevel(rec.severity);
         r["message"]["text"] = rec.message;
-        const std::string file = rec.location ? toUri(rec.location->file) : std::string();
+        const std::string file = rec.location ? rec.location->uri : std::string();
         if (rec.location) r["locations"] = nlohmann::json::array({sarifLocation(*rec.location)});
         nlohmann::json related = nlohmann::json::array();
         std::size_t id = 0;

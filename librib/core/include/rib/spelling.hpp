@@ -12,8 +12,8 @@
 //  - doubles: the shortest spelling that reads back as the same double; zero and the
 //    infinities as for floats.
 //  - strings: `"..."` with `"` and `\` escaped, the named escapes (\n \r \t \b \f) and every
-//    other control byte, DEL and byte 0377 as three-digit octal (§1.5, writer side), so the
-//    output is printable and no byte of it can be taken for a binary RIB token.
+//    other control byte, DEL and byte 0377 as three-digit octal (§1.5, writer side): 0377
+//    ends RunProgram output wherever it stands. Other bytes from 0200 up (UTF-8) are kept.
 //  - display text: what diagnostics and tools echo from input is made safe for a terminal
 //    and for JSON (appendDisplayText).
 #pragma once
@@ -35,7 +35,7 @@ inline bool hasRibSpelling(float f) { return !std::isnan(f); }
 inline bool hasRibSpelling(double d) { return !std::isnan(d); }
 
 /// A float where the grammar takes a number (an integer spelling reads back as the same
-/// float, so `1` not `1.0`). Writes at most 16 bytes; returns the end. NaN is written
+/// float, so `1` not `1.0`). Spells at most 15 characters; returns the end. NaN is written
 /// `nan`, which no reader accepts: check hasRibSpelling first.
 char* putFloat(char* p, float f);
 /// A float as a real token, one that lexes back as a real (`3.0`, `-0.0`, `1e39`), for

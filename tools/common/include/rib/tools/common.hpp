@@ -48,7 +48,8 @@ bool writeFileAtomically(const std::filesystem::path& target, std::string_view b
 
 /// A resolved position: what every output format prints.
 struct RecordLocation {
-    std::string file;                ///< the name as the tool was given it
+    std::string file;                ///< the name as the tool was given it, escaped for display
+    std::string uri;                 ///< the name as a relative URI (SARIF), from its own bytes
     std::uint32_t line = 0;          ///< 0 for binary positions
     std::uint32_t column = 0;
     std::uint32_t endColumn = 0;     ///< on the same line; 0 if unknown
