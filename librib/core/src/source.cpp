@@ -63,6 +63,15 @@ bool isGzipMagic(const unsigned char* p, std::size_t n) {
 
 std::string errnoText(int err) { return std::strerror(err); }
 
+std::string_view fileTypeText(mode_t mode) {
+    if (S_ISDIR(mode)) return "Is a directory";
+    if (S_ISFIFO(mode)) return "not a regular file (a FIFO)";
+    if (S_ISCHR(mode)) return "not a regular file (a character device)";
+    if (S_ISBLK(mode)) return "not a regular file (a block device)";
+    if (S_ISSOCK(mode)) return "not a regular file (a socket)";
+    return "not a regular file";
+}
+
 /// Where raw (possibly compressed) bytes come from.
 class ByteInput {
 public:
@@ -130,6 +139,12 @@ struct SourceManager::Entry {
     std::size_t mapSize = 0;
     dev_t device = 0;
     ino_t inode = 0;
+    // Any input opened from the file system: what cycle detection compares.
+    std::optional<FileIdentity> identity;
+    // A regular file streamed unmapped (OpenOptions::map false): its size, and the checks
+    // each reopening repeats.
+    std::optional<std::uint64_t> unmappedSize;
+    bool regularOnly = false;
     // Memory: the raw bytes (compressed if gzip)
     std::string bytes;
     // Decoded whole input, once contents() ran (or stdin was read fully).
@@ -393,9 +408,13 @@ private:
 SourceManager::SourceManager() = default;
 SourceManager::~SourceManager() = default;
 
-std::optional<FileId> SourceManager::open(const std::filesystem::path& path, OpenError* error) {
+std::optional<FileId> SourceManager::open(const std::filesystem::path& path, OpenError* error,
+                                         const OpenOptions& options) {
     std::string shown = path.string();
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // regularOnly: O_NONBLOCK so that opening a FIFO without a writer returns at once (it is
+    // refused below); O_NOCTTY so that a terminal never becomes the controlling one.
+    const int flags = O_RDONLY | O_CLOEXEC | (options.regularOnly ? O_NONBLOCK | O_NOCTTY : 0);
+    int fd = ::open(path.c_str(), flags);
     if (fd < 0) {
         if (error) error->message = "cannot open '" + shown + "': " + errnoText(errno);
         return std::nullopt;
@@ -406,14 +425,28 @@ std::optional<FileId> SourceManager::open(const std::filesystem::path& path, Ope
         ::close(fd);
         return std::nullopt;
     }
-    if (S_ISDIR(st.st_mode)) {
-        if (error) error->message = "cannot open '" + shown + "': Is a directory";
+    if (S_ISDIR(st.st_mode) || (options.regularOnly && !S_ISREG(st.st_mode))) {
+        if (error) {
+            error->message = "cannot open '" + shown + "': " + std::string(fileTypeText(st.st_mode));
+            error->reason = options.regularOnly ? OpenError::Reason::NotRegular : OpenError::Reason::System;
+        }
         ::close(fd);
         return std::nullopt;
     }
+    const FileIdentity identity{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
+    if (options.expect && *options.expect != identity) {
+        if (error) {
+            error->message = "cannot open '" + shown + "': it was replaced by another file while being opened";
+            error->reason = OpenError::Reason::Replaced;
+        }
+        ::close(fd);
+        return std::nullopt;
+    }
+    if (options.regularOnly) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
     auto e = std::make_unique<Entry>();
     e->name = shown;
     e->path = path;
+    e->identity = identity;
     if (S_ISREG(st.st_mode)) {
         unsigned char magic[2] = {0, 0};
         ssize_t n = ::pread(fd, magic, 2, 0);
@@ -426,6 +459,10 @@ std::optional<FileId> SourceManager::open(const std::filesystem::path& path, Ope
         if (isGzipMagic(magic, static_cast<std::size_t>(n))) {
             e->kind = Kind::File;
             e->compression = Compression::Gzip;
+        } else if (!options.map) {
+            e->kind = Kind::File;
+            e->unmappedSize = static_cast<std::uint64_t>(st.st_size);
+            e->regularOnly = options.regularOnly;
         } else if (st.st_size > 0) {
             void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
             if (p == MAP_FAILED) {
@@ -487,6 +524,11 @@ const std::filesystem::path& SourceManager::path(FileId id) const {
     return m_entries[id]->path;
 }
 
+std::optional<FileIdentity> SourceManager::identity(FileId id) const {
+    if (id >= m_entries.size()) return std::nullopt;
+    return m_entries[id]->identity;
+}
+
 Compression SourceManager::compression(FileId id) const {
     if (id >= m_entries.size()) return Compression::None;
     return m_entries[id]->compression;
@@ -513,9 +555,24 @@ std::unique_ptr<SourceStream> SourceManager::stream(FileId id) {
             return std::make_unique<SourceStreamRegistry>(e, std::make_unique<FdInput>(pfd, true, e.name));
         }
         if (e.stdinTaken) return std::make_unique<WholeStream>(std::string_view{}, false);
-        int fd = ::open(e.path.c_str(), O_RDONLY | O_CLOEXEC);
+        // Reopened by path: with regularOnly, without blocking, and it must still be the
+        // regular file that was opened.
+        int fd = ::open(e.path.c_str(), O_RDONLY | O_CLOEXEC | (e.regularOnly ? O_NONBLOCK | O_NOCTTY : 0));
+        std::string failure;
         if (fd < 0) {
-            // Reopening failed (file removed since open): an empty stream with the error.
+            failure = errnoText(errno);
+        } else if (e.regularOnly) {
+            struct stat st {};
+            if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) ||
+                FileIdentity{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)} != e.identity) {
+                failure = "it is no longer the file that was opened";
+                ::close(fd);
+            } else {
+                ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+            }
+        }
+        if (!failure.empty()) {
+            // Reopening failed (file removed or replaced since open): an empty stream with the error.
             struct Failed final : SourceStream {
                 std::string err;
                 std::string_view data() const override { return {}; }
@@ -524,8 +581,13 @@ std::unique_ptr<SourceStream> SourceManager::stream(FileId id) {
                 const std::string& error() const override { return err; }
             };
             auto f = std::make_unique<Failed>();
-            f->err = "cannot open '" + e.name + "': " + errnoText(errno);
+            f->err = "cannot open '" + e.name + "': " + failure;
             return f;
+        }
+        if (e.unmappedSize && e.compression == Compression::None) {
+            ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
+            return std::make_unique<SourceStreamRegistry>(e, std::make_unique<FdInput>(fd, true, e.name, *e.unmappedSize),
+                                                          *e.unmappedSize);
         }
         return std::make_unique<SourceStreamRegistry>(e, std::make_unique<FdInput>(fd, true, e.name));
     }

@@ -77,7 +77,35 @@ public:
 
 /// Why an input could not be opened.
 struct OpenError {
+    enum class Reason : std::uint8_t {
+        System,       ///< the system refused (no such file, permission, I/O error)
+        NotRegular,   ///< OpenOptions::regularOnly and the path is a FIFO, device, socket or directory
+        Replaced,     ///< OpenOptions::expect and the path is now a different file
+    };
     std::string message;   ///< e.g. "cannot open 'a.rib': No such file or directory"
+    Reason reason = Reason::System;
+};
+
+/// A file's identity on this machine: the same file under two names (hard links, symlinks,
+/// `a/../b`) has one identity. What cycle detection compares.
+struct FileIdentity {
+    std::uint64_t device = 0;
+    std::uint64_t inode = 0;
+    friend bool operator==(const FileIdentity&, const FileIdentity&) = default;
+};
+
+/// How SourceManager::open treats what it finds at the path.
+struct OpenOptions {
+    /// Refuse anything but a regular file, without blocking on it (a FIFO with no writer,
+    /// a device): what archives need, which a file may name freely.
+    bool regularOnly = false;
+    /// Refuse the file unless it is this one (checked on the open descriptor, so a file
+    /// swapped in after the caller looked at the path is not read).
+    std::optional<FileIdentity> expect;
+    /// False: a regular file is not mapped but read through a window each time it is
+    /// streamed, so nothing of it stays resident (archives a run may open by the thousand).
+    /// Each stream then reopens it and checks it is still the same regular file.
+    bool map = true;
 };
 
 /// Owns all inputs of one run. Lifetime: every string_view into an input (tokens, parameter
@@ -93,7 +121,8 @@ public:
     /// Opens a file: memory-mapped when it is a regular uncompressed file (stream() still
     /// reads it, see FileStreaming), otherwise read. gzip is detected by its magic bytes and
     /// decompressed on the fly. Returns the id, or an error; never throws on I/O failure.
-    std::optional<FileId> open(const std::filesystem::path& path, OpenError* error = nullptr);
+    std::optional<FileId> open(const std::filesystem::path& path, OpenError* error = nullptr,
+                               const OpenOptions& options = {});
     /// Standard input, read as a stream (pipes cannot be mapped); named "<stdin>" unless
     /// `displayName` is given (e.g. an editor's --stdin-filename).
     FileId openStdin(std::string displayName = "<stdin>");
@@ -107,6 +136,8 @@ public:
     /// The filesystem path (empty for stdin and memory inputs).
     const std::filesystem::path& path(FileId) const;
     Compression compression(FileId) const;
+    /// The identity of an input opened from the file system (nullopt for stdin and memory).
+    std::optional<FileIdentity> identity(FileId) const;
 
     /// A new streaming window over the input, positioned at its start. Each call starts
     /// over (stdin can be streamed once only; later calls see what contents() kept).
