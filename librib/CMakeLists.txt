@@ -1,10 +1,13 @@
 # SPDX-License-Identifier: Apache-2.0
 # The library, one directory per layer. Dependencies point one way:
 #   core <- reader <- model <- check;  core <- write;  core <- import (+geom);  core/model <- render (+geom)
-# core and reader depend on nothing but the standard library, zlib and fast_float.
+# core and reader depend on nothing but the standard library, zlib, fast_float and libzip.
 
 find_package(ZLIB REQUIRED)
 find_package(FastFloat REQUIRED)
+# libzip through pkg-config: Debian's CMake package for it names tools that libzip-dev does not ship.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 add_subdirectory(core)     # librib::core   source buffers, diagnostics, request table, values, handler
 add_subdirectory(reader)   # librib::reader ASCII/binary lexer, parser, lossless document
@@ -28,7 +31,7 @@ install(EXPORT libribTargets NAMESPACE librib:: DESTINATION ${LIBRIB_CMAKE_DIR})
 export(EXPORT libribTargets NAMESPACE librib:: FILE ${PROJECT_BINARY_DIR}/libribTargets.cmake)
 # What consumers must find again: private dependencies of static libraries still appear
 # on their link line. Only the layers that were built are listed.
-set(LIBRIB_CONFIG_DEPENDENCIES "find_dependency(ZLIB)\nfind_dependency(FastFloat)\n")
+set(LIBRIB_CONFIG_DEPENDENCIES "find_dependency(ZLIB)\nfind_dependency(FastFloat)\nfind_dependency(PkgConfig)\npkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)\n")
 if(TARGET rib_geom)
   string(APPEND LIBRIB_CONFIG_DEPENDENCIES "find_dependency(CGAL)\n")
 endif()

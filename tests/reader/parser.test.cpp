@@ -219,32 +219,15 @@ TEST_CASE("call ranges cover the request, values carry their ranges", "[parser]"
 }
 
 namespace {
-struct TempDir {
-    std::filesystem::path path;
-    TempDir() {
-        path = std::filesystem::temp_directory_path() /
-               ("librib_reader_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++));
-        std::filesystem::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path, ec);
-    }
-    static int& counter() {
-        static int c = 0;
-        return c;
-    }
-    void write(const std::string& name, const std::string& text) const {
-        std::filesystem::create_directories((path / name).parent_path());
-        std::ofstream(path / name, std::ios::binary) << text;
-    }
-};
+using test::TempDir;
 
+/// Follows archives as a renderer started in the file's directory would.
 test::Parsed parseFileFollowing(const std::filesystem::path& file, ParseOptions o = {}) {
     SourceManager sm;
     CollectingSink sink;
     DiagnosticEngine de(sink, sm);
     o.followArchives = true;
+    o.search.currentDirectory = file.parent_path();
     test::RecordingOptions rec;
     rec.inputs = true;
     test::RecordingHandler h(rec);
@@ -291,7 +274,7 @@ TEST_CASE("ReadArchive: not found, cycles, depth limit, inline archives", "[pars
     d.write("self2.rib", "ReadArchive \"self3.rib\"\n");
     d.write("self3.rib", "Sides 3\n");
     ParseOptions o;
-    o.maxArchiveDepth = 1;
+    o.archiveBudget.maxDepth = 1;
     p = parseFileFollowing(d.path / "self.rib", o);
     CHECK(p.where() == V{"archive-depth 1:13"});
 
@@ -302,19 +285,21 @@ TEST_CASE("ReadArchive: not found, cycles, depth limit, inline archives", "[pars
                        "< end 0"});
 }
 
-TEST_CASE("ReadArchive: $ names and zip members are passed on, as the checker judges them", "[parser][archive]") {
+TEST_CASE("ReadArchive: undefined variables are passed on, zip members are read", "[parser][archive]") {
     TempDir d;
     d.write("m.rib", "ReadArchive \"${MATDIR}/x.rib\"\nReadArchive \"$HOME/y.rib\"\n"
                      "ReadArchive \"geo.zip!a.rib\"\nReadArchive \"gone.zip!b.rib\"\nSides 1\n");
-    d.write("geo.zip", "PK not really a zip: never opened");
-    auto p = parseFileFollowing(d.path / "m.rib");
-    CHECK(p.where() == V{"archive-not-found 4:13"});
-    REQUIRE(p.diags.size() == 1);
-    CHECK(p.diags[0].message == "cannot find zip archive 'gone.zip' (for 'gone.zip!b.rib')");
-    REQUIRE(p.diags[0].notes.size() == 1);
-    CHECK(p.diags[0].notes[0].message == "tried '" + (d.path / "gone.zip").string() + "'");
-    CHECK(p.lines == V{"> begin 0", "ReadArchive s:\"${MATDIR}/x.rib\"", "ReadArchive s:\"$HOME/y.rib\"",
-                       "ReadArchive s:\"geo.zip!a.rib\"", "Sides i:1", "< end 0"});
+    d.write("geo.zip", "PK not really a zip");
+    ParseOptions o;
+    o.search.environment = [](std::string_view) { return std::optional<std::string>{}; };   // nothing defined
+    auto p = parseFileFollowing(d.path / "m.rib", o);
+    CHECK(p.where() == V{"archive-read-error 3:13", "archive-not-found 4:13"});
+    REQUIRE(p.diags.size() == 2);
+    CHECK(p.diags[1].message == "cannot find zip archive 'gone.zip' (for 'gone.zip!b.rib')");
+    REQUIRE(p.diags[1].notes.size() == 1);
+    CHECK(p.diags[1].notes[0].message == "tried '" + (d.path / "gone.zip").string() + "'");
+    CHECK(p.lines == V{"> begin 0", "ReadArchive s:\"${MATDIR}/x.rib\"", "ReadArchive s:\"$HOME/y.rib\"", "Sides i:1",
+                       "< end 0"});
 }
 
 TEST_CASE("resolveArchive replaces the default lookup", "[parser][archive]") {
@@ -338,11 +323,12 @@ TEST_CASE("ReadArchive is passed through when not following", "[parser][archive]
 
 TEST_CASE("ArchiveSearch: candidates in order", "[parser][archive]") {
     ArchiveSearch s;
+    s.currentDirectory = "/work";
     s.extraPaths = {"/opt/x"};
     s.setSearchPath("/a:b");
     s.setSearchPath("/c:&:@");
     auto c = s.candidates("f.rib", "/scene/main.rib");
-    CHECK(c == std::vector<std::filesystem::path>{"/scene/f.rib", "/c/f.rib", "/a/f.rib", "/scene/b/f.rib",
-                                                  "/opt/x/f.rib"});
+    CHECK(c == std::vector<std::filesystem::path>{"/c/f.rib", "/a/f.rib", "/work/b/f.rib", "/scene/b/f.rib",
+                                                  "/work/f.rib", "/scene/f.rib", "/opt/x/f.rib"});
     CHECK(s.candidates("/abs.rib", "/scene/main.rib") == std::vector<std::filesystem::path>{"/abs.rib"});
 }

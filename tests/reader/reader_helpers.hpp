@@ -2,6 +2,10 @@
 // Helpers for the reader tests: parse bytes to a transcript plus the diagnostics.
 #pragma once
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -42,6 +46,30 @@ inline Parsed parseText(const std::string& bytes, ParseOptions options = {}, Rec
     p.diags = sink.diagnostics;
     return p;
 }
+
+/// A directory of its own under the system's temporary directory, removed at the end.
+struct TempDir {
+    std::filesystem::path path;
+    TempDir() {
+        path = std::filesystem::temp_directory_path() /
+               ("librib_reader_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++));
+        std::filesystem::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    static int& counter() {
+        static int c = 0;
+        return c;
+    }
+    void write(const std::string& name, const std::string& text) const {
+        std::filesystem::create_directories((path / name).parent_path());
+        std::ofstream(path / name, std::ios::binary) << text;
+    }
+};
 
 inline std::vector<std::string> linesOf(std::initializer_list<const char*> l) { return {l.begin(), l.end()}; }
 

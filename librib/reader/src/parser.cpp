@@ -12,7 +12,6 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "rib/declare.hpp"
 #include "rib/lexer.hpp"
@@ -20,57 +19,6 @@
 #include "binder.hpp"
 
 namespace rib {
-
-// ---------------------------------------------------------------------------------------
-// ArchiveSearch
-
-void ArchiveSearch::setSearchPath(std::string_view value) {
-    std::vector<std::string> next;
-    std::size_t start = 0;
-    while (start <= value.size()) {
-        std::size_t colon = value.find(':', start);
-        if (colon == std::string_view::npos) colon = value.size();
-        std::string_view part = value.substr(start, colon - start);
-        if (part == "&") {
-            next.insert(next.end(), m_paths.begin(), m_paths.end());
-        } else if (part == "@") {
-            // The renderer's default archive path: none beyond the including file's directory.
-        } else if (!part.empty()) {
-            next.emplace_back(part);
-        }
-        start = colon + 1;
-    }
-    m_paths = std::move(next);
-}
-
-std::vector<std::filesystem::path> ArchiveSearch::candidates(std::string_view name,
-                                                             const std::filesystem::path& includingFile) const {
-    std::vector<std::filesystem::path> out;
-    std::filesystem::path n{std::string(name)};
-    if (n.is_absolute()) {
-        out.push_back(n);
-        return out;
-    }
-    out.push_back(includingFile.empty() ? n : includingFile.parent_path() / n);
-    for (const std::string& p : m_paths) {
-        std::filesystem::path dir{p};
-        if (dir.is_relative() && !includingFile.empty()) dir = includingFile.parent_path() / dir;
-        out.push_back(dir / n);
-    }
-    for (const auto& p : extraPaths) out.push_back(p / n);
-    return out;
-}
-
-std::optional<std::filesystem::path> ArchiveSearch::resolve(std::string_view name,
-                                                            const std::filesystem::path& includingFile) const {
-    for (const auto& c : candidates(name, includingFile)) {
-        std::error_code ec;
-        if (std::filesystem::exists(c, ec) && !std::filesystem::is_directory(c, ec)) return c;
-    }
-    return std::nullopt;
-}
-
-// ---------------------------------------------------------------------------------------
 
 namespace {
 
@@ -88,18 +36,23 @@ class Parser {
 public:
     Parser(SourceManager& sources, RequestHandler& handler, DiagnosticEngine& diags, const ParseOptions& options)
         : m_sources(sources), m_handler(handler), m_diags(diags), m_options(options), m_search(options.search),
+          m_ownSession{}, m_session(options.archiveSession ? options.archiveSession : &m_ownSession),
           m_binder(m_decls, [this](DiagCode c, const SourceRange& r, std::string m) { report(c, r, std::move(m)); }) {
         m_errorBase = diags.errorCount();
         m_binder.keepSpellings(options.keepNumberSpellings);
+        m_ownSession.budget = options.archiveBudget;
     }
 
-    void parseFile(FileId file, const SourceRange& includedFrom, bool top);
+    /// `base` is the path names inside the input are resolved against (its own, or its zip's).
+    void parseFile(FileId file, const SourceRange& includedFrom, bool top, const std::filesystem::path& base);
 
 private:
     struct FileState {
         FileId file;
         Lexer* lexer;
         std::vector<Token> pendingComments;
+        std::filesystem::path base;
+        std::uint64_t countedBytes = 0;   // of this input, already counted against the archive budget
     };
 
     void report(DiagCode code, const SourceRange& range, std::string message,
@@ -110,19 +63,22 @@ private:
     /// False when the ReadArchive cannot be followed statically and goes to the handler.
     bool followArchive(FileState& fs, const Call& call);
     void afterDispatch(const Call& call);
+    /// Counts the request starting at `offset` against the archive budget (inside archives
+    /// only); false once the budget is exhausted (reported once per run).
+    bool countArchiveWork(FileState& fs, std::uint64_t offset, const SourceRange& at, std::uint64_t requests = 1);
 
     SourceManager& m_sources;
     RequestHandler& m_handler;
     DiagnosticEngine& m_diags;
     const ParseOptions& m_options;
     ArchiveSearch m_search;
+    ArchiveSession m_ownSession;
+    ArchiveSession* m_session;
     DeclarationTable m_decls;
     detail::Binder m_binder;
     std::size_t m_errorBase = 0;
     bool m_stop = false;
-    std::uint32_t m_depth = 0;
-    std::vector<std::filesystem::path> m_stack;    // canonical paths of open inputs
-    std::unordered_set<std::string> m_inlineArchives;
+    bool m_budgetReported = false;
 };
 
 void Parser::report(DiagCode code, const SourceRange& range, std::string message,
@@ -151,78 +107,54 @@ void Parser::flushComments(FileState& fs) {
 
 void Parser::afterDispatch(const Call& call) {
     switch (call.id) {
-        case RequestId::Option:
-            if (call.args.size() == 1 && call.args[0].asString() == "searchpath") {
-                for (const Param& p : call.params) {
-                    if ((p.name == "archive" || p.name == "resource") && p.value.strings.size() == 1)
-                        m_search.setSearchPath(p.value.strings[0]);
-                }
-            }
-            break;
+        case RequestId::Option: m_search.apply(call); break;
         case RequestId::ArchiveBegin:
-            if (call.args.size() == 1) m_inlineArchives.emplace(call.args[0].asString());
+            if (call.args.size() == 1) m_search.inlineArchives.emplace(call.args[0].asString());
             break;
         default: break;
     }
 }
 
+bool Parser::countArchiveWork(FileState& fs, std::uint64_t offset, const SourceRange& at, std::uint64_t requests) {
+    if (m_session->depth() == 0) return true;   // the top-level input is not archive work
+    const bool ok = m_session->countRequests(requests) && m_session->countBytes(offset - fs.countedBytes);
+    fs.countedBytes = offset;
+    if (!ok && !m_budgetReported) {
+        m_budgetReported = true;
+        report(DiagCode::ArchiveBudget, at, m_session->exhaustedMessage());
+    }
+    return ok;
+}
+
 bool Parser::followArchive(FileState& fs, const Call& call) {
-    const std::string name(call.args[0].asString());
+    const std::string_view name = call.args[0].asString();
     const SourceRange at = call.args[0].range;
-    // As the checker (validator.cpp referenceAt): a name with `$` needs the renderer's
-    // variables (`${MATDIR}/x.rib`), so it is passed on unfollowed, silently, unless a
-    // resolveArchive callback knows it; prman's `a.zip!member.rib` names a zip member, so
-    // only the zip file is looked up and the request is passed on (zips are never read).
-    const bool variable = name.find('$') != std::string::npos;
-    std::string lookup = name;
-    const std::size_t bang = lookup.find(".zip!");
-    if (bang != std::string::npos) lookup.resize(bang + 4);
-    std::optional<std::filesystem::path> found;
-    std::vector<DiagnosticNote> notes;
+    if (m_session->exhausted()) return true;   // reported once; no more archives are read
+    ArchiveOpen opened;
     if (m_options.resolveArchive) {
-        found = m_options.resolveArchive(lookup, fs.file);
-        if (!found && variable) return false;
+        std::optional<std::filesystem::path> path = m_options.resolveArchive(name, fs.file);
+        ArchiveSearch::Location loc;
+        if (path) loc = m_search.at(*path);
+        else loc.tried.push_back(std::string(name));
+        opened = openArchive(m_sources, *m_session, name, loc);
     } else {
-        if (variable) return false;
-        found = m_search.resolve(lookup, m_sources.path(fs.file));
-        if (!found) {
-            for (const auto& c : m_search.candidates(lookup, m_sources.path(fs.file)))
-                notes.push_back({SourceRange{}, "tried '" + c.string() + "'"});
+        opened = openArchive(m_sources, m_search, *m_session, name, fs.base);
+    }
+    switch (opened.outcome) {
+    case ArchiveOpen::Outcome::PassOn: return false;
+    case ArchiveOpen::Outcome::Failed:
+        if (opened.code == DiagCode::ArchiveBudget) {
+            if (m_budgetReported) return true;
+            m_budgetReported = true;
         }
-    }
-    if (!found) {
-        report(DiagCode::ArchiveNotFound, at,
-               bang != std::string::npos ? "cannot find zip archive '" + lookup + "' (for '" + name + "')"
-                                         : "cannot find archive '" + name + "'",
-               std::move(notes));
+        report(opened.code, at, std::move(opened.message), std::move(opened.notes));
         return true;
+    case ArchiveOpen::Outcome::Opened:
+    case ArchiveOpen::Outcome::Found: break;
     }
-    if (bang != std::string::npos) return false;
-    if (m_depth + 1 > m_options.maxArchiveDepth) {
-        report(DiagCode::ArchiveDepth, at,
-               "ReadArchive nesting exceeds " + std::to_string(m_options.maxArchiveDepth) + " levels");
-        return true;
-    }
-    std::error_code ec;
-    std::filesystem::path canon = std::filesystem::weakly_canonical(*found, ec);
-    if (ec) canon = *found;
-    if (std::find(m_stack.begin(), m_stack.end(), canon) != m_stack.end()) {
-        report(DiagCode::ArchiveCycle, at, "archive '" + name + "' (" + found->string() +
-                                               ") is already being read: ReadArchive cycle");
-        return true;
-    }
-    OpenError err;
-    std::optional<FileId> id = m_sources.open(*found, &err);
-    if (!id) {
-        report(DiagCode::ArchiveReadError, at, err.message);
-        return true;
-    }
-    (void)fs;
-    m_stack.push_back(canon);
-    ++m_depth;
-    parseFile(*id, call.range, false);
-    --m_depth;
-    m_stack.pop_back();
+    m_session->enter(opened.input);
+    parseFile(opened.file, call.range, false, opened.base);
+    m_session->leave();
     return true;
 }
 
@@ -237,8 +169,7 @@ void Parser::finishRequest(FileState& fs) {
     if (call) {
         // Followed (or reported) ReadArchives are replaced; the rest go to the handler.
         const bool replaced = call->id == RequestId::ReadArchive && m_options.followArchives &&
-                              call->args.size() == 1 &&
-                              !m_inlineArchives.count(std::string(call->args[0].asString())) &&
+                              call->args.size() == 1 && !m_search.inlineArchives.count(call->args[0].asString()) &&
                               followArchive(fs, *call);
         if (!replaced) {
             m_handler.request(*call);
@@ -248,21 +179,17 @@ void Parser::finishRequest(FileState& fs) {
     b.reset();
 }
 
-void Parser::parseFile(FileId file, const SourceRange& includedFrom, bool top) {
+void Parser::parseFile(FileId file, const SourceRange& includedFrom, bool top, const std::filesystem::path& base) {
     std::unique_ptr<SourceStream> stream = m_sources.stream(file);
     LexOptions lo;
     lo.rawBackslashes = m_options.rawBackslashes;
     lo.maxTokenBytes = m_options.maxRequestBytes;
     lo.unsignedBinaryIntegers = m_options.unsignedBinaryIntegers;
     Lexer lexer(*stream, file, lo);
-    FileState fs{file, &lexer, {}};
-    if (top) {
-        std::error_code ec;
-        const auto& p = m_sources.path(file);
-        if (!p.empty()) {
-            auto canon = std::filesystem::weakly_canonical(p, ec);
-            m_stack.push_back(ec ? p : canon);
-        }
+    FileState fs{file, &lexer, {}, base, 0};
+    if (top && m_session->depth() == 0) {
+        if (std::optional<FileIdentity> id = m_sources.identity(file)) m_session->setTop({*id, {}});
+        if (m_search.inputFile.empty()) m_search.inputFile = base;
     }
     m_handler.beginInput(file, includedFrom);
     detail::Binder& b = m_binder;
@@ -300,7 +227,7 @@ void Parser::parseFile(FileId file, const SourceRange& includedFrom, bool top) {
                 }
                 finishRequest(fs);
                 flushComments(fs);
-                if (m_stop) goto done;
+                if (m_stop || !countArchiveWork(fs, t.begin, t.range(file))) goto done;
                 lexer.clearScratch();
                 lexer.setKeepFrom(t.begin);
                 requestStart = t.begin;
@@ -386,8 +313,9 @@ done:
                lexer.streamError());
     }
     b.reset();
+    if (!m_session->exhausted())
+        countArchiveWork(fs, lexer.offset(), SourceRange{file, lexer.line(), 1, lexer.offset(), lexer.offset()}, 0);
     m_handler.endInput(file);
-    if (top && !m_stack.empty()) m_stack.pop_back();
 }
 
 }  // namespace
@@ -396,7 +324,7 @@ bool parse(SourceManager& sources, FileId file, RequestHandler& handler, Diagnos
            const ParseOptions& options) {
     const std::size_t before = diags.errorCount();
     Parser p(sources, handler, diags, options);
-    p.parseFile(file, SourceRange{}, true);
+    p.parseFile(file, SourceRange{}, true, sources.path(file));
     return diags.errorCount() == before;
 }
 

@@ -17,47 +17,28 @@
 #include <string_view>
 #include <vector>
 
+#include "rib/archive.hpp"
 #include "rib/diagnostics.hpp"
 #include "rib/handler.hpp"
 #include "rib/source.hpp"
 
 namespace rib {
 
-/// Where ReadArchive and DelayedReadArchive look for files, as a renderer does: relative
-/// names against the directory of the including file, then each entry of
-/// `Option "searchpath" "archive"` (`:`-separated; `&` = the previous path, `@` = the
-/// default), then the extra paths given by the tool (-I). Absolute names are used as is.
-class ArchiveSearch {
-public:
-    /// Paths from the command line, searched after the file's own search path.
-    std::vector<std::filesystem::path> extraPaths;
-
-    /// Applies `Option "searchpath" "archive" [value]` (also "resource", which current
-    /// prman searches for archives too).
-    void setSearchPath(std::string_view value);
-    const std::vector<std::string>& searchPath() const { return m_paths; }
-
-    /// The first existing candidate, or nullopt. `includingFile` may be empty (stdin).
-    std::optional<std::filesystem::path> resolve(std::string_view name,
-                                                 const std::filesystem::path& includingFile) const;
-    /// Every candidate tried, in order (for "not found" notes).
-    std::vector<std::filesystem::path> candidates(std::string_view name,
-                                                  const std::filesystem::path& includingFile) const;
-
-private:
-    std::vector<std::string> m_paths;
-};
-
 struct ParseOptions {
     /// Parse ReadArchive'd files in place (the handler sees beginInput/endInput around
-    /// them). Off: ReadArchive is passed to the handler like any request.
+    /// them). Off: ReadArchive is passed to the handler like any request. Followed archives
+    /// go through the archive policy (rib/archive.hpp, docs/archives.md).
     bool followArchives = false;
     /// Replaces the default file lookup for followed archives. Receives the archive name and
-    /// the including file; returns the path to open, or nullopt when not found.
+    /// the including file; returns the path to open, or nullopt when not found. What it
+    /// returns is still held to the policy (regular files, root, cycles, budgets).
     std::function<std::optional<std::filesystem::path>(std::string_view name, FileId includingFile)>
         resolveArchive;
-    ArchiveSearch search;            ///< used when resolveArchive is empty
-    std::uint32_t maxArchiveDepth = 64;
+    ArchiveSearch search;            ///< where archives are looked up; Option "searchpath" updates a copy
+    ArchiveBudget archiveBudget;     ///< limits on following archives (used without archiveSession)
+    /// Shared counters and open inputs, for a caller that parses archives itself as well
+    /// (its budget applies then); nullptr: this parse has its own, from archiveBudget.
+    ArchiveSession* archiveSession = nullptr;
     std::size_t maxErrors = 0;       ///< stop after this many errors; 0 = unlimited
     /// Compatibility: keep backslashes in ASCII strings verbatim (Windows paths), as Aqsis
     /// since 2014 does, instead of the spec's escape processing.
