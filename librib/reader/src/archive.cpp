@@ -121,8 +121,6 @@ std::string inQuotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 // ArchiveSearch
 
 ArchiveSearch::ArchiveSearch() {
-    std::error_code ec;
-    currentDirectory = std::filesystem::current_path(ec);
     environment = [](std::string_view var) -> std::optional<std::string> {
         const char* v = std::getenv(std::string(var).c_str());
         if (!v) return std::nullopt;
@@ -219,8 +217,10 @@ std::optional<std::string> ArchiveSearch::expand(std::string_view name, std::str
 
 std::vector<std::filesystem::path> ArchiveSearch::bases(const std::filesystem::path& includingFile) const {
     std::vector<std::filesystem::path> out;
+    // An empty currentDirectory is the process's: candidates under it stay relative (so
+    // transcripts do not depend on where a tool runs).
     auto add = [&](std::filesystem::path dir) {
-        if (dir.is_relative()) dir = currentDirectory / dir;
+        if (dir.is_relative() && !currentDirectory.empty()) dir = currentDirectory / dir;
         if (std::find(out.begin(), out.end(), dir) == out.end()) out.push_back(std::move(dir));
     };
     add(currentDirectory);

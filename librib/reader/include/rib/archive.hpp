@@ -45,7 +45,8 @@ public:
 
     /// Directories from the command line (-I), searched after the search path.
     std::vector<std::filesystem::path> extraPaths;
-    /// The renderer's current directory (default: the process's, when constructed).
+    /// The renderer's current directory; empty (the default): the process's, and candidates
+    /// under it are relative paths.
     std::filesystem::path currentDirectory;
     /// The top-level input, whose directory is the second base directory (empty: none).
     std::filesystem::path inputFile;
