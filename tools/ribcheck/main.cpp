@@ -22,6 +22,7 @@
 #include "rib/check/suppress.hpp"
 #include "rib/check/validator.hpp"
 #include "rib/parser.hpp"
+#include "rib/tools/archive_options.hpp"
 #include "rib/tools/common.hpp"
 
 namespace fs = std::filesystem;
@@ -158,15 +159,18 @@ struct FileJob {
 struct FileResult {
     std::vector<tools::DiagnosticRecord> records;
     bool ioError = false;
+    std::set<std::string, std::less<>> inlineArchivesDefined;
 };
 
 struct RunOptions {
     std::string stdinName = "<stdin>";
     bool color = false;
-    std::vector<fs::path> cliSearchPaths;
+    ArchiveSearch search;         // -I paths and --archive-root
+    ArchiveBudget archiveBudget;
 };
 
-FileResult checkFile(const FileJob& job, const RunOptions& run) {
+/// `knownInline`: inline archives defined by the files before this one on the command line.
+FileResult checkFile(const FileJob& job, const RunOptions& run, const std::set<std::string, std::less<>>& knownInline = {}) {
     FileResult result;
     SourceManager sources;
     tools::RecordingSink recorder(sources, TextSinkOptions{run.color, true});
@@ -174,8 +178,12 @@ FileResult checkFile(const FileJob& job, const RunOptions& run) {
     CheckOptions copts;
     copts.validator.profile = s.profile.value_or(Profile::Default);
     copts.followArchives = s.followArchives.value_or(false);
-    for (const fs::path& p : s.searchPaths) copts.validator.search.extraPaths.push_back(p);
-    for (const fs::path& p : run.cliSearchPaths) copts.validator.search.extraPaths.push_back(p);
+    copts.archiveBudget = run.archiveBudget;
+    copts.inlineArchivesDefined = &result.inlineArchivesDefined;
+    copts.validator.search = run.search;
+    copts.validator.search.inlineArchives = knownInline;
+    auto& extra = copts.validator.search.extraPaths;
+    extra.insert(extra.begin(), s.searchPaths.begin(), s.searchPaths.end());   // the config's, then -I
 
     auto configure = [&](DiagnosticEngine& diags) {
         // Rule selection and severities.
@@ -277,6 +285,7 @@ int main(int argc, char** argv) {
     std::size_t maxErrors = 0;
     unsigned jobs = 1;
     std::vector<std::string> searchPaths;
+    tools::ArchiveCliOptions archiveOptions;
 
     app.add_option("files", files, "RIB files to check ('-' for standard input)");
     app.add_option("--format", format, "output format: text, json, sarif, github (markdown/json for --list-rules)")
@@ -291,6 +300,7 @@ int main(int argc, char** argv) {
     app.add_flag("--follow-archives", followArchives, "check ReadArchive'd files too, in place");
     app.add_option("-I,--searchpath", searchPaths, "extra directory for ReadArchive lookups (repeatable)")
         ->allow_extra_args(false);
+    archiveOptions.add(app);
     app.add_option("--profile", profileName, "request set: default, rispec (RISpec 3.2 only), prman (current RenderMan)")
         ->check(CLI::IsMember({"default", "rispec", "prman"}));
     app.add_option("-j,--jobs", jobs, "check this many files in parallel (0 = one per core)");
@@ -412,7 +422,12 @@ int main(int argc, char** argv) {
     RunOptions run;
     run.stdinName = stdinName;
     run.color = format == "text" && (color == "always" || (color == "auto" && tools::stdoutIsTerminal()));
-    for (const std::string& p : searchPaths) run.cliSearchPaths.emplace_back(p);
+    for (const std::string& p : searchPaths) run.search.extraPaths.emplace_back(p);
+    run.archiveBudget = archiveOptions.budget;
+    if (std::string error; !archiveOptions.apply(run.search, error)) {
+        std::cerr << "ribcheck: " << error << '\n';
+        return tools::toInt(ExitCode::UsageOrIo);
+    }
 
     // Check in parallel; results are kept per file and printed in input order.
     std::vector<FileResult> results(work.size());
@@ -428,6 +443,16 @@ int main(int argc, char** argv) {
         std::vector<std::thread> threads;
         for (unsigned t = 0; t < jobs; ++t) threads.emplace_back(worker);
         for (std::thread& t : threads) t.join();
+    }
+    // Cross-file inline archives: a file that reported a missing archive is checked again
+    // knowing the ArchiveBegin names of the files before it (the same answer for any -j;
+    // standard input cannot be read twice, so it is not).
+    std::set<std::string, std::less<>> knownInline;
+    for (std::size_t i = 0; i < work.size(); ++i) {
+        const bool missing = std::any_of(results[i].records.begin(), results[i].records.end(),
+                                         [](const tools::DiagnosticRecord& r) { return r.code == DiagCode::ArchiveNotFound; });
+        if (missing && !knownInline.empty() && work[i].name != "-") results[i] = checkFile(work[i], run, knownInline);
+        knownInline.insert(results[i].inlineArchivesDefined.begin(), results[i].inlineArchivesDefined.end());
     }
 
     std::vector<tools::DiagnosticRecord> shown;

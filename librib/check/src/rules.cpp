@@ -31,7 +31,7 @@ constexpr RuleDoc kDocs[] = {
     {D::ArgumentType, "syntax", "A positional argument has the wrong type (a string where a number is expected, or a real where an integer is).",
      "The request is rejected by the renderer.", "Sides \"two\"", "Sides 2"},
     {D::ArchiveNotFound, "references",
-     "A ReadArchive or DelayedReadArchive target cannot be found. It is resolved the way a renderer does: relative to the including file, then Option \"searchpath\" \"archive\", then -I paths. Inline archives (ArchiveBegin) count as found; names with $variables are not judged.",
+     "A ReadArchive or DelayedReadArchive target cannot be found. It is resolved as RenderMan does (docs/archives.md): $variables and Option \"searchpath\" \"dirmap\" first; a name starting with ./ or ../ against the current directory, the input's directory and the including file's; any other name through Option \"searchpath\" \"archive\" (default \".\", those same directories), then -I paths. The note lists every place tried. Inline archives (ArchiveBegin, also in earlier files of the run) count as found; names with undefined variables are not judged.",
      "A missing archive renders as missing geometry, usually discovered only on the farm.",
      "ReadArchive \"assets/chair.rib\"   # assets/ does not exist", "Option \"searchpath\" \"archive\" [\"/show/assets:@\"]\nReadArchive \"chair.rib\""},
 

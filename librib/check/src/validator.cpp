@@ -115,9 +115,6 @@ bool isAbsolutePath(std::string_view p) {
     return p.size() >= 2 && p[1] == ':' &&
            ((p[0] >= 'a' && p[0] <= 'z') || (p[0] >= 'A' && p[0] <= 'Z'));
 }
-bool isWindowsDrivePath(std::string_view p) {
-    return p.size() >= 2 && p[1] == ':' && p[0] != '/';
-}
 
 struct OpenBlock {
     Block block;
@@ -576,10 +573,7 @@ struct Validator::Impl {
             if (info.category != Category::Geometry) checkPlainCount(c, p);
         }
         if (c.id == RequestId::Declare) checkDeclare(c);
-        if (c.id == RequestId::Option && str(c, 0) == "searchpath")
-            for (const Param& p : c.params)
-                if ((p.name == "archive" || p.name == "resource") && !p.value.strings.empty())
-                    search.setSearchPath(p.value.strings[0]);
+        search.apply(c);
     }
 
     /// prman writes `"int[0] name" []` for empty connection lists; accept that form.
@@ -901,24 +895,21 @@ struct Validator::Impl {
 
     void referenceAt(const Call& c, const SourceRange& r, std::string_view name) {
         if (name.empty()) return;
-        if (state.hasInlineArchive(name)) return;
+        if (state.hasInlineArchive(name) || search.inlineArchives.count(name)) return;
         if (isAbsolutePath(name))
             report(DiagCode::AbsolutePath, r, "absolute path " + q(name) + " will not resolve on other machines; use a search path");
         if (!options.checkReferences) return;
-        if (name.find('$') != std::string_view::npos) return;   // needs the renderer's variables
-        if (isWindowsDrivePath(name)) return;                     // cannot be judged on this host
-        std::string lookup(name);
-        if (const std::size_t bang = lookup.find(".zip!"); bang != std::string::npos) lookup.resize(bang + 4);
         const FileId file = r.file != kNoFile ? r.file : c.range.file;
-        if (!reportedReferences.emplace(file, lookup).second) return;
+        std::string once(name);   // each missing target once per file (a zip once for all its members)
+        if (const std::size_t bang = once.find(".zip!"); bang != std::string::npos) once.resize(bang + 4);
+        if (!reportedReferences.emplace(file, std::move(once)).second) return;
         std::filesystem::path including;
         if (file != kNoFile && file < diags.sources().size()) including = diags.sources().path(file);
-        if (search.resolve(lookup, including)) return;
-        std::vector<DiagnosticNote> notes;
-        const auto tried = search.candidates(lookup, including);
-        for (std::size_t i = 0; i < tried.size() && i < 4; ++i)
-            notes.push_back(DiagnosticNote{SourceRange{}, "tried '" + tried[i].string() + "'"});
-        report(DiagCode::ArchiveNotFound, r, "archive " + q(name) + " not found", std::move(notes));
+        if (search.inputFile.empty()) search.inputFile = including;
+        // The one archive policy (rib/archive.hpp): what the parser would say when following.
+        ArchiveOpen judged = checkLocation(name, search.locate(name, including));
+        if (judged.outcome == ArchiveOpen::Outcome::Failed)
+            report(judged.code, r, std::move(judged.message), std::move(judged.notes));
     }
 
     // ---- handles ----------------------------------------------------------------------------
@@ -1667,7 +1658,19 @@ void checkInput(SourceManager& sources, FileId file, DiagnosticSink& out, const 
     ParseOptions popts;
     popts.followArchives = options.followArchives;
     popts.search = vopts.search;
-    parse(sources, file, suppress, diags, popts);
+    popts.archiveBudget = options.archiveBudget;
+    // Inline archives this input defines, for inputs checked after it (ribcheck a.rib b.rib).
+    struct InlineArchiveNames final : Filter {
+        using Filter::Filter;
+        std::set<std::string, std::less<>>* out = nullptr;
+        void request(const Call& c) override {
+            if (out && c.id == RequestId::ArchiveBegin && c.args.size() == 1 && c.args[0].strings.size() == 1)
+                out->emplace(c.args[0].asString());
+            Filter::request(c);
+        }
+    } names(suppress);
+    names.out = options.inlineArchivesDefined;
+    parse(sources, file, names, diags, popts);
     validator.finish();
     suppress.finish(diags);
 }

@@ -35,6 +35,7 @@ constexpr Predef kPredefined[] = {
     // Option / attribute tokens.
     {"shader", "uniform string"}, {"texture", "uniform string"}, {"archive", "uniform string"},
     {"display", "uniform string"}, {"procedural", "uniform string"}, {"resource", "uniform string"},
+    {"dirmap", "uniform string"},   // Option "searchpath": prman's path mapping (docs/archives.md)
     {"bucketsize", "uniform integer[2]"}, {"gridsize", "uniform integer"},
     {"texturememory", "uniform integer"}, {"eyesplits", "uniform integer"},
     {"zthreshold", "uniform color"}, {"endofframe", "uniform integer"},

@@ -16,6 +16,8 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
+#include <string>
 #include <string_view>
 
 #include "rib/diagnostics.hpp"
@@ -79,8 +81,11 @@ namespace rib {
 /// severities, --werror). The engine counts suppressed findings too, so callers count what
 /// reaches `out`.
 struct CheckOptions {
-    ValidatorOptions validator;
+    ValidatorOptions validator;   ///< validator.search.inlineArchives: names defined by earlier inputs
     bool followArchives = false;
+    ArchiveBudget archiveBudget;  ///< when following archives
+    /// Receives the inline archives (ArchiveBegin) this input defines; may be null.
+    std::set<std::string, std::less<>>* inlineArchivesDefined = nullptr;
 };
 void checkInput(SourceManager& sources, FileId file, DiagnosticSink& out, const CheckOptions& options,
                 const std::function<void(DiagnosticEngine&)>& configure = {});
