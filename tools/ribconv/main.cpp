@@ -18,6 +18,7 @@
 #include "rib/diagnostics.hpp"
 #include "rib/parser.hpp"
 #include "rib/source.hpp"
+#include "rib/tools/archive_options.hpp"
 #include "rib/tools/common.hpp"
 #include "rib/write/byte_sink.hpp"
 #include "rib/write/split.hpp"
@@ -81,6 +82,7 @@ int main(int argc, char** argv) {
     unsigned indent = 2;
     std::string output, splitDir, input = "-";
     std::vector<std::string> archivePaths;
+    rib::tools::ArchiveCliOptions archiveOptions;
     auto* asciiOpt = app.add_flag("--ascii", ascii, "write canonical ASCII RIB (the default)");
     auto* binaryOpt = app.add_flag("--binary", binary, "write portable binary RIB");
     asciiOpt->excludes(binaryOpt);
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
     app.add_option("-I,--archive-path", archivePaths, "extra directory searched for archives (repeatable)")
         ->type_name("DIR")
         ->allow_extra_args(false);
+    archiveOptions.add(app);
     app.add_option("--split-frames", splitDir,
                    "write one self-contained file per frame into DIR (global options repeated)")
         ->type_name("DIR");
@@ -135,6 +138,11 @@ int main(int argc, char** argv) {
     options.unsignedBinaryIntegers = unsignedInts;
     options.keepNumberSpellings = true;   // the encoders' float-or-double choice without re-reading
     for (const auto& p : archivePaths) options.search.extraPaths.emplace_back(p);
+    options.archiveBudget = archiveOptions.budget;
+    if (std::string error; !archiveOptions.apply(options.search, error)) {
+        std::cerr << "ribconv: error: " << error << "\n";
+        return kExitUsage;
+    }
 
     rib::SourceText text(sources);
     Output out;

@@ -4,18 +4,25 @@
 #pragma GCC diagnostic ignored "-Wnull-dereference"
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 
+#include <fcntl.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "rib/parser.hpp"
 #include "rib/render/render.hpp"
 #include "rib/render/scene.hpp"
+#include "rib/tools/archive_options.hpp"
 #include "rib/tools/common.hpp"
 
 namespace {
@@ -25,7 +32,8 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-// Keeps Option "searchpath" for archives and textures, then forwards to the builder.
+// Keeps Option "searchpath" for archives (the archive policy) and textures, then forwards to
+// the builder.
 class SearchPathFilter final : public Filter {
 public:
     SearchPathFilter(RequestHandler& next, ArchiveSearch& archives, std::vector<std::string>& textures)
@@ -33,9 +41,9 @@ public:
     void request(const Call& c) override {
         if (c.id == RequestId::Option && !c.args.empty() && !c.args[0].strings.empty() &&
             c.args[0].strings[0] == "searchpath") {
+            m_archives.apply(c);
             for (const Param& p : c.params) {
                 if (p.value.strings.empty()) continue;
-                if (p.name == "archive" || p.name == "resource") m_archives.setSearchPath(p.value.strings[0]);
                 if (p.name == "texture" || p.name == "resource") {
                     m_textures.clear();
                     std::string v(p.value.strings[0]);
@@ -56,41 +64,106 @@ private:
     std::vector<std::string>& m_textures;
 };
 
-// Runs `program` with the RunProgram protocol: writes "detail data\n" to its stdin, reads
-// RIB from its stdout until EOF or byte 0377.
-std::optional<std::string> runProgram(const std::string& program, std::string_view data) {
+struct ProgramLimits {
+    double timeoutSeconds = 30;
+    std::size_t maxOutput = std::size_t{256} << 20;
+};
+
+/// Runs `program` with the RunProgram protocol: writes "detail data\n" to its stdin, reads
+/// RIB from its stdout until byte 0377 (or EOF; its stdin is closed once the one request is
+/// written), and waits for it to exit. Bounded: the output is capped, the whole exchange has a deadline (the program's
+/// process group is killed at it), SIGPIPE is ignored (a program that exits early is an
+/// EPIPE, not a dead renderer), the exit status is checked, and the program inherits no
+/// descriptor but its stdin, stdout and stderr. Returns the RIB, or an error message.
+std::optional<std::string> runProgram(const std::string& program, std::string_view data, const ProgramLimits& limits,
+                                      std::string& error) {
     int toChild[2], fromChild[2];
-    if (pipe(toChild) != 0) return std::nullopt;
-    if (pipe(fromChild) != 0) {
+    if (pipe2(toChild, O_CLOEXEC) != 0) {
+        error = std::string("cannot make a pipe: ") + std::strerror(errno);
+        return std::nullopt;
+    }
+    if (pipe2(fromChild, O_CLOEXEC) != 0) {
+        error = std::string("cannot make a pipe: ") + std::strerror(errno);
         close(toChild[0]), close(toChild[1]);
         return std::nullopt;
     }
     const pid_t pid = fork();
-    if (pid < 0) return std::nullopt;
+    if (pid < 0) {
+        error = std::string("cannot fork: ") + std::strerror(errno);
+        close(toChild[0]), close(toChild[1]), close(fromChild[0]), close(fromChild[1]);
+        return std::nullopt;
+    }
     if (pid == 0) {
+        setpgid(0, 0);
+        std::signal(SIGPIPE, SIG_DFL);   // ignored signals stay ignored across exec
         dup2(toChild[0], 0);
         dup2(fromChild[1], 1);
-        close(toChild[1]), close(fromChild[0]);
+        closefrom(3);
         execl("/bin/sh", "sh", "-c", program.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
+    setpgid(pid, pid);   // also here: whichever runs first, the group exists before a kill
     close(toChild[0]), close(fromChild[1]);
+    int in = toChild[1];
+    const int out = fromChild[0];
+    fcntl(in, F_SETFL, O_NONBLOCK);
     const std::string line = "1000000 " + std::string(data) + "\n";
-    if (write(toChild[1], line.data(), line.size()) < 0) {}
-    close(toChild[1]);
-    std::string out;
+    std::size_t written = 0;
+    std::string rib;
+    bool complete = false;   // 0377 seen
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.timeoutSeconds));
     char buf[65536];
     for (;;) {
-        const ssize_t n = read(fromChild[0], buf, sizeof buf);
-        if (n <= 0) break;
-        out.append(buf, static_cast<std::size_t>(n));
-        if (out.find('\377') != std::string::npos) break;
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+        if (left <= 0) {
+            error = "did not finish within " + std::to_string(limits.timeoutSeconds) + " s (--run-program-timeout)";
+            break;
+        }
+        pollfd fds[2] = {{out, POLLIN, 0}, {in, POLLOUT, 0}};
+        const int n = poll(fds, in >= 0 ? 2 : 1, static_cast<int>(std::min<long long>(left, 1000)));
+        if (n < 0 && errno != EINTR) {
+            error = std::string("poll failed: ") + std::strerror(errno);
+            break;
+        }
+        if (in >= 0 && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
+            const ssize_t w = write(in, line.data() + written, line.size() - written);
+            if (w > 0) written += static_cast<std::size_t>(w);
+            if (w < 0 && errno != EAGAIN && errno != EINTR) written = line.size();   // EPIPE: it stopped reading
+            if (written == line.size()) close(in), in = -1;   // one request per run: it may exit after answering
+        }
+        if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) {
+            const ssize_t r = read(out, buf, sizeof buf);
+            if (r < 0 && (errno == EAGAIN || errno == EINTR)) continue;
+            if (r <= 0) break;   // EOF: the program has finished
+            if (!complete) {
+                std::string_view chunk(buf, static_cast<std::size_t>(r));
+                if (const std::size_t end = chunk.find('\377'); end != std::string_view::npos) {
+                    chunk = chunk.substr(0, end);
+                    complete = true;
+                }
+                if (rib.size() + chunk.size() > limits.maxOutput) {
+                    error = "wrote more than " + std::to_string(limits.maxOutput) + " bytes (--max-program-output)";
+                    break;
+                }
+                rib.append(chunk);
+            }
+        }
     }
-    close(fromChild[0]);
+    if (in >= 0) close(in);
+    close(out);
+    if (!error.empty()) kill(-pid, SIGKILL);
     int status = 0;
-    waitpid(pid, &status, 0);
-    if (auto p = out.find('\377'); p != std::string::npos) out.resize(p);
-    return out;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+    if (!error.empty()) return std::nullopt;
+    if (WIFSIGNALED(status)) {
+        error = "was killed by signal " + std::to_string(WTERMSIG(status));
+        return std::nullopt;
+    }
+    if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+        error = "exited with status " + std::to_string(WEXITSTATUS(status));
+        return std::nullopt;
+    }
+    return rib;
 }
 
 std::filesystem::path framePath(const std::filesystem::path& base, int index, bool numbered) {
@@ -113,6 +186,9 @@ int main(int argc, char** argv) {
     bool allowRunProgram = false, quiet = false;
     std::vector<std::string> includes;
     std::uint64_t seed = 1;
+    tools::ArchiveCliOptions archiveOptions;
+    ProgramLimits programLimits;
+    std::uint64_t maxReplayed = render::BuildOptions{}.maxReplayedRequests;
     app.add_option("file", input, "RIB file to render ('-' for standard input)")->required();
     app.add_option("-o,--output", output,
                    "write the image here instead of the Display (format by extension: .png, .tif, .exr); with several "
@@ -125,7 +201,17 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_option("--seed", seed, "sampling seed");
     app.add_option("-I,--archive-path", includes, "extra directory searched for archives and textures");
+    archiveOptions.add(app);
+    app.add_option("--max-replayed-requests", maxReplayed,
+                   "requests replayed from inline archives (ArchiveBegin) per run (default 10000000)")
+        ->type_name("N");
     app.add_flag("--allow-run-program", allowRunProgram, "execute RunProgram procedurals (never done otherwise)");
+    app.add_option("--run-program-timeout", programLimits.timeoutSeconds,
+                   "seconds a RunProgram procedural may take (default 30)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-program-output", programLimits.maxOutput,
+                   "bytes of RIB a RunProgram procedural may write (default 256 MiB)")
+        ->type_name("N");
     app.add_flag("-q,--quiet", quiet, "no progress bar and no timing line");
     try {
         app.parse(argc, argv);
@@ -134,6 +220,7 @@ int main(int argc, char** argv) {
     }
 
     const auto start = Clock::now();
+    std::signal(SIGPIPE, SIG_IGN);   // a RunProgram that exits early: EPIPE, not the end of the renderer
     SourceManager sources;
     TextSinkOptions sinkOptions;
     sinkOptions.color = isatty(2) != 0;
@@ -156,33 +243,50 @@ int main(int argc, char** argv) {
 
     ArchiveSearch search;
     for (const auto& i : includes) search.extraPaths.emplace_back(i);
+    if (input != "-") search.inputFile = std::filesystem::absolute(input);
+    if (std::string error; !archiveOptions.apply(search, error)) {
+        std::cerr << "ribrender: " << error << "\n";
+        return tools::toInt(tools::ExitCode::UsageOrIo);
+    }
+    ArchiveSession session;   // one for the run: depth, cycles and budgets across every archive
+    session.budget = archiveOptions.budget;
+    if (auto id = sources.identity(*file)) session.setTop({*id, {}});
+    std::map<FileId, std::filesystem::path> archiveBases;   // zip members: their zip file
     std::vector<std::string> texturePaths;
     std::set<std::string> missingArchives;
+    bool budgetReported = false;
 
     render::BuildOptions build;
     build.tessellationTolerance = tolerance;
     build.onlyFrame = frame;
     build.allowRunProgram = allowRunProgram;
+    build.maxReplayedRequests = maxReplayed;
     build.loadArchive = [&](std::string_view name, const SourceRange& from, RequestHandler& into) {
-        const std::filesystem::path including = from.valid() ? sources.path(from.file) : std::filesystem::path{};
-        auto path = search.resolve(name, including.empty() ? inputDir / "x" : including);
-        if (!path && !missingArchives.insert(std::string(name)).second) return false;   // reported once per name
-        if (!path) {
-            std::vector<DiagnosticNote> notes;
-            for (const auto& cand : search.candidates(name, including.empty() ? inputDir / "x" : including))
-                notes.push_back({SourceRange{}, "tried " + cand.string()});
-            diags.report(DiagCode::RenderArchiveNotFound, from, "archive \"" + std::string(name) + "\" not found",
-                         std::move(notes));
+        std::filesystem::path including;
+        if (from.valid()) {
+            auto it = archiveBases.find(from.file);
+            including = it != archiveBases.end() ? it->second : sources.path(from.file);
+        }
+        ArchiveOpen opened = openArchive(sources, search, session, name, including);
+        if (opened.outcome == ArchiveOpen::Outcome::PassOn) {
+            // A renderer cannot read what it cannot resolve.
+            opened.outcome = ArchiveOpen::Outcome::Failed;
+            opened.code = DiagCode::ArchiveNotFound;
+        }
+        if (opened.outcome != ArchiveOpen::Outcome::Opened) {
+            if (opened.code == DiagCode::ArchiveNotFound && !missingArchives.insert(std::string(name)).second)
+                return false;   // reported once per name
+            if (opened.code == DiagCode::ArchiveBudget && std::exchange(budgetReported, true)) return false;
+            diags.report(opened.code, from, std::move(opened.message), std::move(opened.notes));
             return false;
         }
-        OpenError err;
-        auto id = sources.open(*path, &err);
-        if (!id) {
-            diags.report(DiagCode::RenderArchiveNotFound, from, err.message);
-            return false;
-        }
+        archiveBases[opened.file] = opened.base;
+        session.enter(opened.input);
         SearchPathFilter filter(into, search, texturePaths);
-        parse(sources, *id, filter, diags);
+        ParseOptions po;
+        po.archiveSession = &session;
+        parse(sources, opened.file, filter, diags, po);
+        session.leave();
         return true;
     };
     build.resolveTexture = [&](std::string_view name) -> std::optional<std::filesystem::path> {
@@ -198,15 +302,29 @@ int main(int argc, char** argv) {
         }
         return std::nullopt;
     };
+    std::uint64_t programSerial = 0;
     build.runProgram = [&](std::string_view program, std::string_view data, const SourceRange& from,
                            RequestHandler& into) {
-        auto out = runProgram(std::string(program), data);
+        // Nested programs (RIB from one running another) count as archive depth and reads.
+        if (session.depth() + 1 > session.budget.maxDepth || !session.countRead()) {
+            diags.report(DiagCode::ArchiveBudget, from,
+                         session.exhausted() ? session.exhaustedMessage()
+                                             : "RunProgram nesting exceeds " + std::to_string(session.budget.maxDepth) +
+                                                   " levels; raise it with --max-archive-depth");
+            return false;
+        }
+        std::string error;
+        auto out = runProgram(std::string(program), data, programLimits, error);
         if (!out) {
-            diags.report(DiagCode::RenderArchiveNotFound, from, "cannot run \"" + std::string(program) + "\"");
+            diags.report(DiagCode::RenderArchiveNotFound, from, "RunProgram \"" + std::string(program) + "\" " + error);
             return false;
         }
         const FileId id = sources.addMemory("<RunProgram " + std::string(program) + ">", std::move(*out));
-        parse(sources, id, into, diags);
+        session.enter({FileIdentity{0, ++programSerial}, "<RunProgram>"});
+        ParseOptions po;
+        po.archiveSession = &session;
+        parse(sources, id, into, diags, po);
+        session.leave();
         return true;
     };
 

@@ -80,6 +80,7 @@ struct Impl {
     RequestId recordEnd{};
     int replayDepth = 0;
     int archiveDepth = 0;
+    std::uint64_t replayedRequests = 0;   ///< from inline archives, against opt.maxReplayedRequests
 
     // Motion blocks: only the first time sample is used.
     int motionDepth = 0;

@@ -489,8 +489,19 @@ void Impl::request(const Call& c) {
 void Impl::readArchive(const Call& c, std::string_view name) {
     if (auto it = inlineArchives.find(std::string(name)); it != inlineArchives.end()) {
         if (replayDepth > 32) return;
+        if (replayedRequests > opt.maxReplayedRequests) return;   // reported when it was exceeded
         ++replayDepth;
-        for (const auto& sc : it->second) request(sc->call());
+        for (const auto& sc : it->second) {
+            if (++replayedRequests > opt.maxReplayedRequests) {
+                if (replayedRequests == opt.maxReplayedRequests + 1)   // once; enclosing replays stop silently
+                    diags.report(DiagCode::ArchiveBudget, c.range,
+                                 "archive budget exceeded: more than " + std::to_string(opt.maxReplayedRequests) +
+                                     " requests replayed from inline archives; raise it with --max-replayed-requests "
+                                     "(BuildOptions::maxReplayedRequests)");
+                break;
+            }
+            request(sc->call());
+        }
         --replayDepth;
         return;
     }

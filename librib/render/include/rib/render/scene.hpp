@@ -103,6 +103,10 @@ struct BuildOptions {
     ArchiveLoader loadArchive;
     ProgramRunner runProgram;
     bool allowRunProgram = false;     ///< RunProgram is never executed unless this is set
+    /// Requests replayed from inline archives (ReadArchive of an ArchiveBegin name) in one
+    /// build; past it the replay stops with an archive-budget error (fan-out: each archive
+    /// replaying the previous one twice).
+    std::uint64_t maxReplayedRequests = 10'000'000;
     TextureResolver resolveTexture;
     /// Only build this frame (0-based world-block index); -1 = all.
     int onlyFrame = -1;
