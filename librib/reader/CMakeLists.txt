@@ -5,6 +5,8 @@ librib_add_library(rib_reader EXPORT_NAME reader
     src/lexer.cpp
     src/binder.cpp
     src/parser.cpp
+    src/archive.cpp
+    src/archive_zip.cpp
     src/document.cpp
   PUBLIC_DEPS librib::core
-  PRIVATE_DEPS FastFloat::fast_float)
+  PRIVATE_DEPS FastFloat::fast_float PkgConfig::LIBZIP)

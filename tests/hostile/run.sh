@@ -51,13 +51,13 @@ if [ -n "$problems" ]; then
     echo "$tool $name:${problems#;}"
     echo "--- first lines of stderr:"; head -c 1500 "$err" | LC_ALL=C tr -c '\n\t\040-\176' '?'; echo
     if [ -n "$listed" ]; then
-        echo "known failure, waiting for helper '$listed' (tests/hostile/known_failures.txt)"
+        echo "known failure (tests/hostile/known_failures.txt): $(awk -v n="$name" -v t="$tool" '$1 == n && $2 == t { $1 = $2 = ""; print }' "$known")"
         exit 77
     fi
     exit 1
 fi
 if [ -n "$listed" ]; then
-    echo "$tool $name passes now: remove its line (helper '$listed') from tests/hostile/known_failures.txt"
+    echo "$tool $name passes now: remove its line from tests/hostile/known_failures.txt"
     exit 1
 fi
 echo "$tool $name: exit $rc, within the limits"

@@ -77,13 +77,17 @@ struct Impl {
     std::uint64_t frameTriangles = 0;   ///< admitted against BuildOptions::maxFrameTriangles
 
     // Retained geometry and inline archives.
-    std::map<std::string, std::vector<std::unique_ptr<StoredCall>>> objects;
-    std::map<std::string, std::vector<std::unique_ptr<StoredCall>>> inlineArchives;
-    std::vector<std::unique_ptr<StoredCall>>* recording = nullptr;
+    // A body is shared so that a replay keeps the one it walks alive when the body redefines
+    // its own handle (ObjectBegin 1 inside object 1).
+    using StoredBody = std::vector<std::unique_ptr<StoredCall>>;
+    std::map<std::string, std::shared_ptr<StoredBody>> objects;
+    std::map<std::string, std::shared_ptr<StoredBody>> inlineArchives;
+    StoredBody* recording = nullptr;
     int recordDepth = 0;
     RequestId recordEnd{};
     int replayDepth = 0;
     int archiveDepth = 0;
+    std::uint64_t replayedRequests = 0;   ///< from objects and inline archives, against opt.maxReplayedRequests
 
     // Motion blocks: only the first time sample is used.
     int motionDepth = 0;
@@ -150,6 +154,8 @@ struct Impl {
     void subdivisionMesh(const Call& c);
     void procedural(const Call& c);
     void readArchive(const Call& c, std::string_view name);
+    /// Replays a recorded object or inline archive, counting its calls against the replay budget.
+    void replay(std::shared_ptr<const StoredBody> body, const Call& from);
 
     void lightSource(const Call& c);
     void illuminate(const Call& c);

@@ -143,8 +143,8 @@ void Impl::request(const Call& c) {
         const std::string key = c.id == RequestId::ObjectBegin ? (c.args.empty() ? std::string() : handleKey(c.args[0]))
                                                                : std::string(argString(c, 0));
         auto& body = c.id == RequestId::ObjectBegin ? objects[key] : inlineArchives[key];
-        body.clear();
-        recording = &body;
+        body = std::make_shared<StoredBody>();
+        recording = body.get();
         recordDepth = 1;
         recordEnd = c.id == RequestId::ObjectBegin ? RequestId::ObjectEnd : RequestId::ArchiveEnd;
         return;
@@ -159,12 +159,9 @@ void Impl::request(const Call& c) {
             diags.report(DiagCode::RenderUnknownObject, c.range, "ObjectInstance: no object with handle " + key);
             return;
         }
-        if (replayDepth > 32) return;
-        ++replayDepth;
         stack.push_back({true, attr, ctm});
-        for (const auto& sc : it->second) request(sc->call());
+        replay(it->second, c);
         attr = stack.back().attr, ctm = stack.back().ctm, stack.pop_back();
-        --replayDepth;
         return;
     }
     case RequestId::MotionBegin:
@@ -482,12 +479,30 @@ void Impl::request(const Call& c) {
     unsupported(c, what);
 }
 
+// Objects and inline archives that instance each other can multiply the work of a small
+// file without bound (30 objects each instancing the previous twice replay 2^30 calls), so
+// every replayed call counts against one budget, whatever replays it.
+void Impl::replay(std::shared_ptr<const StoredBody> body, const Call& from) {
+    if (replayDepth > 32) return;
+    if (replayedRequests > opt.maxReplayedRequests) return;   // reported when it was exceeded
+    ++replayDepth;
+    for (const auto& sc : *body) {
+        if (++replayedRequests > opt.maxReplayedRequests) {
+            if (replayedRequests == opt.maxReplayedRequests + 1)   // once; enclosing replays stop silently
+                diags.report(DiagCode::ArchiveBudget, from.range,
+                             "replay budget exceeded: more than " + std::to_string(opt.maxReplayedRequests) +
+                                 " requests replayed from objects and inline archives; raise it with "
+                                 "--max-replayed-requests (BuildOptions::maxReplayedRequests)");
+            break;
+        }
+        request(sc->call());
+    }
+    --replayDepth;
+}
+
 void Impl::readArchive(const Call& c, std::string_view name) {
     if (auto it = inlineArchives.find(std::string(name)); it != inlineArchives.end()) {
-        if (replayDepth > 32) return;
-        ++replayDepth;
-        for (const auto& sc : it->second) request(sc->call());
-        --replayDepth;
+        replay(it->second, c);
         return;
     }
     if (!opt.loadArchive) {

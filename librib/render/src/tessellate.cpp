@@ -309,7 +309,14 @@ void Impl::nuPatch(const Call& c) {
     umax = std::min(umax, uknot[static_cast<std::size_t>(nu)]);
     vmin = std::max(vmin, vknot[static_cast<std::size_t>(vorder - 1)]);
     vmax = std::min(vmax, vknot[static_cast<std::size_t>(nv)]);
-    if (!(umin < umax) || !(vmin < vmax)) return badCounts(c, "empty parameter range");
+    if (!(umin < umax) || !(vmin < vmax)) {
+        // umin..umax outside the knots' valid interval leaves no surface: nothing to draw, but
+        // nothing a renderer rejects (ribcheck accepts it), so a warning, not render-bad-counts.
+        diags.report(DiagCode::RenderDegeneratePrimitive, c.range,
+                     "NuPatch: its parameter range lies outside the knots' valid interval; nothing to render");
+        ++stats.skipped;
+        return;
+    }
     // Density: second differences of the projected control net (homogeneous divided).
     double du = 0, dv = 0;
     std::vector<Vec3> hull;
@@ -417,7 +424,7 @@ void Impl::curves(const Call& c) {
     const Param* P = c.param("P");
     std::size_t total = 0;
     for (auto n : nverts) {
-        if (n < (cubic ? 4 : 2)) return badCounts(c, "a curve has too few vertices");
+        if (n < 1) return badCounts(c, "a curve has no vertices");   // how many it needs is segmentsAlong's rule
         total += static_cast<std::size_t>(n);
     }
     if (!P || P->value.floats.size() < total * 3) return badCounts(c, "\"P\" must have sum(nvertices) points");
