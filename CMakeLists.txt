@@ -24,9 +24,16 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(LibribHelpers)
 
+# The sanitizer build CI runs (docs/reliability.md, "Sanitizers"): every target, and the
+# consumer test's build of the installed library (tests/consume), with ASan and UBSan; any
+# finding ends the program, so it fails its test.
+set(LIBRIB_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 if(LIBRIB_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(${LIBRIB_SANITIZE_FLAGS})
+  add_link_options(${LIBRIB_SANITIZE_FLAGS})
+endif()
+if(LIBRIB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "LIBRIB_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
 add_subdirectory(librib)

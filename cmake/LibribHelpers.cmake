@@ -11,6 +11,19 @@ set(LIBRIB_WARNING_FLAGS
 add_library(librib_warnings INTERFACE)
 target_compile_options(librib_warnings INTERFACE ${LIBRIB_WARNING_FLAGS})
 
+# The fuzz build (-DLIBRIB_FUZZ=ON, clang): every library target gets libFuzzer's coverage
+# instrumentation and ASan/UBSan checks on its own code, not only the harness file, so the
+# fuzzer sees the library's edges. Whatever links the library needs the sanitizer runtimes,
+# hence the INTERFACE link option; only the harnesses link libFuzzer itself (fuzzer).
+set(LIBRIB_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+  -fno-omit-frame-pointer)
+function(librib_fuzz_instrument target)
+  if(LIBRIB_FUZZ)
+    target_compile_options(${target} PRIVATE ${LIBRIB_FUZZ_FLAGS})
+    target_link_options(${target} INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined>)
+  endif()
+endfunction()
+
 # librib_add_library(<target> EXPORT_NAME <name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Creates librib::<name>; headers come from <dir>/include, which is installed as is.
 function(librib_add_library target)
@@ -28,6 +41,7 @@ function(librib_add_library target)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(${target} PRIVATE ${LIBRIB_WARNING_FLAGS})
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  librib_fuzz_instrument(${target})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/include)
     install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   endif()

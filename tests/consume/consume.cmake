@@ -2,8 +2,10 @@
 # cmake -P steps of the consumer test: install the build into a temporary prefix, then build
 # and run tests/consume/quickstart.cpp against it, once through find_package(librib) and
 # once through pkg-config. Variables: STEP, BUILD_DIR, WORK, SOURCE, GENERATOR, CXX,
-# BUILD_TYPE, PKG_CONFIG.
+# BUILD_TYPE, PKG_CONFIG, CXX_FLAGS (compile and link flags of the library's build that its
+# consumers need too: the sanitizer build's).
 set(prefix ${WORK}/prefix)
+separate_arguments(extra_flags UNIX_COMMAND "${CXX_FLAGS}")
 
 function(run_checked)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -33,6 +35,7 @@ elseif(STEP STREQUAL "find_package")
   file(REMOVE_RECURSE ${bin})
   run_checked(${CMAKE_COMMAND} -S ${SOURCE} -B ${bin} -G ${GENERATOR}
     -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_PREFIX_PATH=${prefix}
+    "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CXX_FLAGS}"
     # Only the temporary prefix: a librib installed elsewhere on the machine must not be found.
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF)
   run_checked(${CMAKE_COMMAND} --build ${bin})
@@ -52,7 +55,7 @@ elseif(STEP STREQUAL "pkg_config")
   endif()
   message(STATUS "pkg-config --cflags --libs librib: ${flags}")
   separate_arguments(flag_list UNIX_COMMAND "${flags}")
-  run_checked(${CXX} ${SOURCE}/quickstart.cpp ${flag_list} -o ${bin}/quickstart)
+  run_checked(${CXX} ${extra_flags} ${SOURCE}/quickstart.cpp ${flag_list} -o ${bin}/quickstart)
   run_quickstart(${bin}/quickstart)
 
 else()

@@ -6,6 +6,16 @@ set(_consume_work ${CMAKE_CURRENT_BINARY_DIR}/consume)
 set(_consume_args
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${_consume_work} -DSOURCE=${CMAKE_CURRENT_LIST_DIR}
   -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE})
+# A sanitized librib holds references to the sanitizer runtimes: its consumers must be
+# built with the same flags, as a user of such a build would be.
+if(LIBRIB_SANITIZE OR LIBRIB_FUZZ)
+  set(_consume_flags ${LIBRIB_SANITIZE_FLAGS})
+  if(LIBRIB_FUZZ)
+    set(_consume_flags -fsanitize=address,undefined)
+  endif()
+  string(REPLACE ";" " " _consume_flags "${_consume_flags}")
+  list(APPEND _consume_args "-DCXX_FLAGS=${_consume_flags}")
+endif()
 
 add_test(NAME "consume: install into a temporary prefix"
   COMMAND ${CMAKE_COMMAND} -DSTEP=install ${_consume_args} -P ${CMAKE_CURRENT_LIST_DIR}/consume.cmake)
