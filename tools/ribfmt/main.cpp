@@ -68,8 +68,11 @@ bool loadConfig(const fs::path& path, rib::FormatStyle& style, std::string& erro
                 ": error: " + std::string(e.description());
         return false;
     }
-    for (auto&& [key, node] : tbl) {
-        std::string k(key.str());
+    for (auto&& entry : tbl) {
+        // A named reference, not a structured binding: lambdas may capture it (C++20 does
+        // not let them capture bindings, and clang 14 rejects it).
+        const toml::node& node = entry.second;
+        const std::string k(entry.first.str());
         auto unsignedValue = [&](std::uint32_t& out, std::int64_t lo, std::int64_t hi) {
             auto v = node.value<std::int64_t>();
             if (!v || !node.is_integer() || *v < lo || *v > hi) {
