@@ -56,6 +56,8 @@ constexpr std::size_t kReadChunk = std::size_t{1} << 18;      // 256 KiB per rea
 // unless one request is larger than this. A plain file of known size reserves its size.
 constexpr std::size_t kWindowReserve = std::size_t{64} << 20;
 constexpr std::uint64_t kReleaseStep = std::uint64_t{16} << 20;  // madvise every 16 MiB
+// The smallest window and read: what a small input gets instead of the reservations above.
+constexpr std::size_t kSmallWindow = std::size_t{4} << 10;
 
 bool isGzipMagic(const unsigned char* p, std::size_t n) {
     return n >= 2 && p[0] == 0x1F && p[1] == 0x8B;
@@ -67,6 +69,8 @@ std::string errnoText(int err) { return std::strerror(err); }
 class ByteInput {
 public:
     virtual ~ByteInput() = default;
+    /// Bytes worth asking read() for at once (the gzip staging buffer's size).
+    virtual std::size_t readChunk() const { return kReadChunk; }
     /// Reads up to n bytes; 0 at end of input; -1 on error (see error()).
     virtual long read(char* buf, std::size_t n) = 0;
     std::string error;
@@ -105,6 +109,7 @@ private:
 class MemoryInput final : public ByteInput {
 public:
     explicit MemoryInput(std::string_view bytes) : m_bytes(bytes) {}
+    std::size_t readChunk() const override { return std::clamp(m_bytes.size(), std::size_t{16}, kReadChunk); }
     long read(char* buf, std::size_t n) override {
         std::size_t k = std::min(n, m_bytes.size() - m_pos);
         std::memcpy(buf, m_bytes.data() + m_pos, k);
@@ -187,12 +192,15 @@ private:
 /// Registered with its Entry so lineText() can show snippets from the resident window.
 class SourceStreamRegistry final : public SourceStream {
 public:
-    /// `sizeLimit`: the input's size when known (a plain file), to reserve no more than it.
+    /// `reserve`: the window to start with (the input's size when known, a plain file's, so
+    /// that no more is reserved than it can fill), plus room for one read, smaller for a
+    /// small input.
     SourceStreamRegistry(SourceManager::Entry& entry, std::unique_ptr<ByteInput> input,
-                         std::uint64_t sizeLimit = kWindowReserve)
+                         std::uint64_t reserve = kWindowReserve)
         : m_entry(entry), m_input(std::move(input)) {
         m_entry.activeOwner = this;
-        m_buf.grow(static_cast<std::size_t>(std::min<std::uint64_t>(sizeLimit, kWindowReserve)) + kReadChunk, 0);
+        const auto window = static_cast<std::size_t>(std::min<std::uint64_t>(reserve, kWindowReserve));
+        m_buf.grow(window + std::min(kReadChunk, std::max(window, kSmallWindow)), 0);
         fill(0);
     }
     ~SourceStreamRegistry() override {
@@ -234,7 +242,7 @@ private:
             readPlain();
             return;
         }
-        if (m_in.empty()) m_in.resize(kReadChunk);
+        if (m_in.empty()) m_in.resize(m_input->readChunk());
         if (m_inPos == m_inEnd && !m_inEof) {
             long r = m_input->read(m_in.data(), m_in.size());
             if (r < 0) {
@@ -504,7 +512,11 @@ std::unique_ptr<SourceStream> SourceManager::stream(FileId id) {
         return std::make_unique<WholeStream>(std::string_view(e.map, e.mapSize), true);
     case Kind::Memory:
         if (e.compression == Compression::None) return std::make_unique<WholeStream>(e.bytes, false);
-        return std::make_unique<SourceStreamRegistry>(e, std::make_unique<MemoryInput>(e.bytes));
+        // Compressed bytes in memory: a window of a few times their size to start with (it
+        // grows as needed), not the reservation for a stream of unknown size.
+        return std::make_unique<SourceStreamRegistry>(
+            e, std::make_unique<MemoryInput>(e.bytes),
+            std::max<std::uint64_t>(std::uint64_t{8} * e.bytes.size(), kSmallWindow));
     case Kind::File: {
         if (e.pipeFd >= 0) {
             const int pfd = e.pipeFd;

@@ -2,8 +2,10 @@
 // Collects one request's tokens as raw values and binds them to the request's signature.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -48,17 +50,27 @@ using ReportFn = std::function<void(DiagCode, const SourceRange&, std::string)>;
 
 class Binder {
 public:
-    Binder(DeclarationTable& decls, ReportFn report) : m_decls(decls), m_report(std::move(report)) {
-        // Room for a large mesh from the start (address space only until used): growing by
-        // doubling through the first big requests copied megabytes.
-        m_floats.reserve(std::size_t{1} << 20);
-        m_ints.reserve(std::size_t{1} << 18);
-    }
+    Binder(DeclarationTable& decls, ReportFn report) : m_decls(decls), m_report(std::move(report)) {}
 
     /// Keep each number's spelling for the float values (ParseOptions::keepNumberSpellings).
     void keepSpellings(bool on) {
         m_keepSpellings = on;
         if (on) m_spellings.reserve(m_floats.capacity());
+    }
+
+    /// Room for the numbers of an input of `inputBytes` bytes (nullopt: unknown, a stream):
+    /// a large mesh's from the start (address space only until used), since growing by
+    /// doubling through the first big requests copied megabytes; but never more than the
+    /// input can hold (a number takes at least two bytes), so that a small parse reserves
+    /// no arena. Call before each input is read.
+    void reserveFor(std::optional<std::uint64_t> inputBytes) {
+        constexpr std::size_t kLargeMesh = std::size_t{1} << 20;
+        const auto fits = [&](std::size_t n) {
+            return inputBytes ? static_cast<std::size_t>(std::min<std::uint64_t>(n, *inputBytes / 2 + 1)) : n;
+        };
+        m_floats.reserve(fits(kLargeMesh));
+        m_ints.reserve(fits(kLargeMesh / 4));
+        if (m_keepSpellings) m_spellings.reserve(m_floats.capacity());
     }
 
     void reset();

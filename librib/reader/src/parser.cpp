@@ -250,6 +250,10 @@ void Parser::finishRequest(FileState& fs) {
 
 void Parser::parseFile(FileId file, const SourceRange& includedFrom, bool top) {
     std::unique_ptr<SourceStream> stream = m_sources.stream(file);
+    // When the first window already holds the whole input (a memory or mapped input, or a
+    // file smaller than one read), its size bounds how many numbers a request can have.
+    const bool whole = !stream->fill(0);
+    m_binder.reserveFor(whole ? std::optional<std::uint64_t>(stream->data().size()) : std::nullopt);
     LexOptions lo;
     lo.rawBackslashes = m_options.rawBackslashes;
     lo.maxTokenBytes = m_options.maxRequestBytes;
