@@ -133,23 +133,30 @@ std::size_t editDistance(std::string_view a, std::string_view b, std::size_t lim
                          bool caseInsensitive) {
     const std::size_t n = a.size(), m = b.size();
     if ((n > m ? n - m : m - n) > limit) return limit + 1;
-    auto eq = [&](char x, char y) {
-        if (caseInsensitive)
-            return std::tolower(static_cast<unsigned char>(x)) ==
-                   std::tolower(static_cast<unsigned char>(y));
-        return x == y;
-    };
-    // Three rows suffice for the optimal-string-alignment distance (adjacent transpositions).
-    std::vector<std::size_t> prev2(m + 1), prev(m + 1), cur(m + 1);
+    // ASCII folding, not std::tolower: names are ASCII, and the locale call per comparison
+    // was most of a parse of a file full of unknown names (each compared with every request).
+    auto fold = [&](char c) { return caseInsensitive && c >= 'A' && c <= 'Z' ? static_cast<char>(c + ('a' - 'A')) : c; };
+    // Three rows suffice for the optimal-string-alignment distance (adjacent transpositions);
+    // on the stack for names of up to kShort bytes, the heap only beyond.
+    constexpr std::size_t kShort = 64;
+    std::array<std::size_t, 3 * (kShort + 1)> stack;
+    std::vector<std::size_t> heap;
+    std::size_t* rows = stack.data();
+    if (m > kShort) {
+        heap.resize(3 * (m + 1));
+        rows = heap.data();
+    }
+    std::size_t *prev2 = rows, *prev = rows + (m + 1), *cur = rows + 2 * (m + 1);
     for (std::size_t j = 0; j <= m; ++j) prev[j] = j;
     for (std::size_t i = 1; i <= n; ++i) {
         cur[0] = i;
         std::size_t rowMin = cur[0];
+        const char ai = fold(a[i - 1]);
         for (std::size_t j = 1; j <= m; ++j) {
-            std::size_t cost = eq(a[i - 1], b[j - 1]) ? 0 : 1;
+            const char bj = fold(b[j - 1]);
+            std::size_t cost = ai == bj ? 0 : 1;
             cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
-            if (i > 1 && j > 1 && eq(a[i - 1], b[j - 2]) && eq(a[i - 2], b[j - 1]))
-                cur[j] = std::min(cur[j], prev2[j - 2] + 1);
+            if (i > 1 && j > 1 && ai == fold(b[j - 2]) && fold(a[i - 2]) == bj) cur[j] = std::min(cur[j], prev2[j - 2] + 1);
             rowMin = std::min(rowMin, cur[j]);
         }
         if (rowMin > limit) return limit + 1;
