@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Line coverage of librib/ by the fuzz corpora, per layer: builds the replay executables
+# with clang's source-based coverage into BUILD_DIR (default build-cov), replays each
+# target's corpus through them and prints llvm-cov's line coverage of each librib/<layer>.
+#
+#   tests/fuzz/coverage.sh [BUILD_DIR] [CORPUS_ROOT...]
+#
+# CORPUS_ROOT: directories holding <target>/ corpora (default: corpus/fuzz, plus
+# build-clang/fuzz-work/<target>/corpus when run-all.sh has been run). Needs clang,
+# llvm-profdata and llvm-cov (llvm 14: the -14 suffixed names are found too).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${1:-$root/build-cov}"
+shift $(($# >= 1 ? 1 : 0))
+roots=("$@")
+if ((${#roots[@]} == 0)); then
+  roots=("$root/corpus/fuzz")
+  [[ -d $root/build-clang/fuzz-work ]] && roots+=("$root/build-clang/fuzz-work")
+fi
+tool() { command -v "$1" || command -v "$1-14" || { echo "$1 not found" >&2; exit 2; }; }
+profdata="$(tool llvm-profdata)"
+cov="$(tool llvm-cov)"
+
+flags="-O1 -fprofile-instr-generate -fcoverage-mapping"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fprofile-instr-generate" \
+  -DLIBRIB_BUILD_TOOLS=OFF -DLIBRIB_BUILD_BENCH=OFF ${LIBRIB_CMAKE_ARGS:-} > "$build.configure.log"
+targets=(parser binary check format roundtrip gltf obj render)
+replays=()
+for t in "${targets[@]}"; do replays+=("fuzz_${t}_replay"); done
+cmake --build "$build" --target "${replays[@]}"
+
+rm -rf "$build/profiles"
+mkdir -p "$build/profiles"
+objects=()
+for t in "${targets[@]}"; do
+  exe="$build/tests/fuzz_${t}_replay"
+  dirs=()
+  for r in "${roots[@]}"; do
+    for d in "$r/$t" "$r/$t/corpus"; do
+      [[ -d $d ]] && [[ -n $(find "$d" -maxdepth 1 -type f -print -quit) ]] && dirs+=("$d")
+    done
+  done
+  ((${#dirs[@]})) || continue
+  LLVM_PROFILE_FILE="$build/profiles/$t.profraw" "$exe" "${dirs[@]}" > /dev/null
+  objects+=(-object "$exe")
+done
+"$profdata" merge -sparse "$build"/profiles/*.profraw -o "$build/profiles/fuzz.profdata"
+printf '%-8s %8s %8s %7s\n' layer lines covered percent
+for layer in core reader model check write geom import render; do
+  "$cov" report "${objects[@]:1}" "${objects[@]:0:1}" -instr-profile="$build/profiles/fuzz.profdata" \
+    "$root/librib/$layer" 2>/dev/null | awk -v layer="$layer" '$1 == "TOTAL" {
+      lines = $8; missed = $9; printf "%-8s %8d %8d %6.1f%%\n", layer, lines, lines - missed, lines ? 100 * (lines - missed) / lines : 0 }'
+done
