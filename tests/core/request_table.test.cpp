@@ -97,4 +97,10 @@ TEST_CASE("edit distance counts insertions, deletions, substitutions and swaps",
     CHECK(editDistance("ABC", "abc", 4, true) == 0);
     CHECK(editDistance("ABC", "abc", 4, false) == 3);
     CHECK(editDistance("a", "abcdefgh", 2) == 3);   // past the limit: limit + 1
+    CHECK(editDistance("abcd", "wxyz", 10) == 4);
+    CHECK(editDistance("abcd", "wxyz", 2) == 3);    // same length, histograms far apart
+    CHECK(editDistance("abcd", "dbca", 2) == 2);    // same histogram, two substitutions
+    const std::string longName(70, 'a');            // longer than the rows kept on the stack
+    CHECK(editDistance(longName, longName + "b", 4) == 1);
+    CHECK(editDistance(longName + "xy", longName + "yx", 4) == 1);
 }

@@ -27,7 +27,8 @@ targets=("$@")
 status=0
 summary="$build/fuzz-work/summary.txt"
 mkdir -p "$build/fuzz-work"
-printf '%-10s %12s %8s %7s %7s %7s  %s\n' target executions exec/s edges features corpus findings | tee "$summary"
+printf '%-10s %12s %8s %8s %10s %7s %8s %7s  %s\n' target executions cpu-s exec/s exec/cpu-s edges features corpus findings |
+  tee "$summary"
 for t in "${targets[@]}"; do
   exe="$build/tests/fuzz_$t"
   [[ -x $exe ]] || exe="$build/fuzz_$t"
@@ -42,18 +43,24 @@ for t in "${targets[@]}"; do
   if [[ ${LIBRIB_FUZZ_KEEP_GOING:-0} == 1 ]]; then
     extra=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
   fi
-  "$exe" -max_total_time=$((minutes * 60)) -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
-    -max_len=4096 -print_final_stats=1 -dict="$root/tests/fuzz/$t.dict" -artifact_prefix="$work/" \
-    "${extra[@]}" "$work/corpus" "$root/corpus/fuzz/$t" > "$work/log.txt" 2>&1
+  # CPU time too: on a shared machine exec/s of wall time says more about the load than
+  # about the target.
+  TIMEFORMAT='%U %S'
+  { time "$exe" -max_total_time=$((minutes * 60)) -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+      -max_len=4096 -print_final_stats=1 -dict="$root/tests/fuzz/$t.dict" -artifact_prefix="$work/" \
+      "${extra[@]}" "$work/corpus" "$root/corpus/fuzz/$t" > "$work/log.txt" 2>&1; } 2> "$work/cpu.txt"
   rc=$?
-  execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$work/log.txt" | tail -1 | grep -o '[0-9]*$')
-  speed=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$work/log.txt" | tail -1 | grep -o '[0-9]*$')
+  statistic() { awk -v key="stat::$1:" '$1 == key { v = $2 } END { print v }' "$work/log.txt"; }
+  execs=$(statistic number_of_executed_units)
+  speed=$(statistic average_exec_per_sec)
+  cpu=$(awk '{ printf "%.1f", $1 + $2 }' "$work/cpu.txt")
+  cpuspeed=$(awk -v n="${execs:-0}" '{ c = $1 + $2; if (c > 0) printf "%d", n / c; else print "?" }' "$work/cpu.txt")
   edges=$(grep -o 'cov: [0-9]*' "$work/log.txt" | tail -1 | grep -o '[0-9]*$')
   features=$(grep -o 'ft: [0-9]*' "$work/log.txt" | tail -1 | grep -o '[0-9]*$')
   corpus=$(find "$work/corpus" -type f | wc -l)
   findings=$(find "$work" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
-  printf '%-10s %12s %8s %7s %7s %7s  %s\n' "$t" "${execs:-?}" "${speed:-?}" "${edges:-?}" "${features:-?}" \
-    "$corpus" "$findings" | tee -a "$summary"
+  printf '%-10s %12s %8s %8s %10s %7s %8s %7s  %s\n' "$t" "${execs:-?}" "${cpu:-?}" "${speed:-?}" "${cpuspeed:-?}" \
+    "${edges:-?}" "${features:-?}" "$corpus" "$findings" | tee -a "$summary"
   if ((rc != 0 || findings > 0)); then
     echo "  fuzz_$t exited $rc; log $work/log.txt" | tee -a "$summary"
     status=1

@@ -136,6 +136,16 @@ std::size_t editDistance(std::string_view a, std::string_view b, std::size_t lim
     // ASCII folding, not std::tolower: names are ASCII, and the locale call per comparison
     // was most of a parse of a file full of unknown names (each compared with every request).
     auto fold = [&](char c) { return caseInsensitive && c >= 'A' && c <= 'Z' ? static_cast<char>(c + ('a' - 'A')) : c; };
+    // A lower bound first: an edit changes the byte histogram by at most 2 (a substitution),
+    // so histograms that differ by more than 2 * limit cannot be within the limit. Most
+    // pairs (an unknown name against every request) end here, without the n x m table.
+    // Bytes share 64 buckets: merging buckets only lowers the bound, so it stays valid.
+    std::array<int, 64> histogram{};
+    for (char c : a) ++histogram[static_cast<unsigned char>(fold(c)) & 63];
+    for (char c : b) --histogram[static_cast<unsigned char>(fold(c)) & 63];
+    std::size_t differ = 0;
+    for (int h : histogram) differ += static_cast<std::size_t>(h < 0 ? -h : h);
+    if (differ > 2 * limit) return limit + 1;
     // Three rows suffice for the optimal-string-alignment distance (adjacent transpositions);
     // on the stack for names of up to kShort bytes, the heap only beyond.
     constexpr std::size_t kShort = 64;
