@@ -6,7 +6,8 @@
 #   tests/fuzz/coverage.sh [BUILD_DIR] [CORPUS_ROOT...]
 #
 # CORPUS_ROOT: directories holding <target>/ corpora (default: corpus/fuzz, plus
-# build-clang/fuzz-work/<target>/corpus when run-all.sh has been run). Needs clang,
+# build-clang/fuzz-work/<target>/corpus when run-all.sh has been run). LIBRIB_FUZZ_TARGETS
+# limits the targets (e.g. "parser binary": only core and reader are built). Needs clang,
 # llvm-profdata and llvm-cov (llvm 14: the -14 suffixed names are found too).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -25,7 +26,7 @@ flags="-O1 -fprofile-instr-generate -fcoverage-mapping"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fprofile-instr-generate" \
   -DLIBRIB_BUILD_TOOLS=OFF -DLIBRIB_BUILD_BENCH=OFF ${LIBRIB_CMAKE_ARGS:-} > "$build.configure.log"
-targets=(parser binary check format roundtrip gltf obj render)
+read -r -a targets <<< "${LIBRIB_FUZZ_TARGETS:-parser binary check format roundtrip gltf obj render}"
 replays=()
 for t in "${targets[@]}"; do replays+=("fuzz_${t}_replay"); done
 cmake --build "$build" --target "${replays[@]}"
@@ -46,9 +47,23 @@ for t in "${targets[@]}"; do
   objects+=(-object "$exe")
 done
 "$profdata" merge -sparse "$build"/profiles/*.profraw -o "$build/profiles/fuzz.profdata"
-printf '%-8s %8s %8s %7s\n' layer lines covered percent
-for layer in core reader model check write geom import render; do
-  "$cov" report "${objects[@]:1}" "${objects[@]:0:1}" -instr-profile="$build/profiles/fuzz.profdata" \
-    "$root/librib/$layer" 2>/dev/null | awk -v layer="$layer" '$1 == "TOTAL" {
-      lines = $8; missed = $9; printf "%-8s %8d %8d %6.1f%%\n", layer, lines, lines - missed, lines ? 100 * (lines - missed) / lines : 0 }'
-done
+# Per file from llvm-cov's JSON summary, summed per librib/<layer>/ (headers included).
+"$cov" export -summary-only "${objects[1]}" "${objects[@]:2}" -instr-profile="$build/profiles/fuzz.profdata" |
+  python3 -c '
+import json, sys
+root = sys.argv[1] + "/librib/"
+layers = {}
+for f in json.load(sys.stdin)["data"][0]["files"]:
+    name = f["filename"]
+    if not name.startswith(root):
+        continue
+    layer = name[len(root):].split("/")[0]
+    lines = f["summary"]["lines"]
+    total, covered = layers.get(layer, (0, 0))
+    layers[layer] = (total + lines["count"], covered + lines["covered"])
+print("%-8s %8s %8s %8s" % ("layer", "lines", "covered", "percent"))
+for layer in ["core", "reader", "model", "check", "write", "geom", "import", "render"]:
+    if layer in layers:
+        total, covered = layers[layer]
+        print("%-8s %8d %8d %7.1f%%" % (layer, total, covered, 100.0 * covered / total if total else 0))
+' "$root"
