@@ -2,6 +2,7 @@
 // Expands requests.def into the RequestInfo table, its signatures and the name lookup.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cctype>
 #include <ostream>
 #include <string>
@@ -176,12 +177,37 @@ std::size_t editDistance(std::string_view a, std::string_view b, std::size_t lim
     return std::min(prev[m], limit + 1);
 }
 
+namespace {
+/// The bytes a name holds, case folded, one bit per byte value modulo 64.
+std::uint64_t byteMask(std::string_view s) {
+    std::uint64_t mask = 0;
+    for (char c : s) {
+        const auto u = static_cast<unsigned char>(c >= 'A' && c <= 'Z' ? c + ('a' - 'A') : c);
+        mask |= std::uint64_t{1} << (u & 63);
+    }
+    return mask;
+}
+}  // namespace
+
 const RequestInfo* suggestRequest(std::string_view name) {
     // Allow roughly one typo per four characters, at most three.
     std::size_t limit = std::min<std::size_t>(3, std::max<std::size_t>(1, name.size() / 4));
+    // Each edit adds or removes at most two byte values, so a request whose name differs
+    // from `name` in more than 2 * limit of them is too far: skipped without editDistance
+    // (a file of unknown names compares each with every request).
+    static const std::vector<std::uint64_t> masks = [] {
+        std::vector<std::uint64_t> m;
+        for (const RequestInfo& info : allRequests()) m.push_back(byteMask(info.name));
+        return m;
+    }();
+    const std::uint64_t mine = byteMask(name);
     const RequestInfo* best = nullptr;
     std::size_t bestDistance = limit + 1;
+    std::size_t k = 0;
     for (const RequestInfo& info : allRequests()) {
+        const std::uint64_t theirs = masks[k++];
+        const std::size_t lengths = name.size() > info.name.size() ? name.size() - info.name.size() : info.name.size() - name.size();
+        if (lengths > limit || static_cast<std::size_t>(std::popcount(mine ^ theirs)) > 2 * limit) continue;
         std::size_t d = editDistance(name, info.name, limit, true);
         if (d < bestDistance) {
             bestDistance = d;
