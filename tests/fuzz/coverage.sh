@@ -25,7 +25,7 @@ cov="$(tool llvm-cov)"
 flags="-O1 -fprofile-instr-generate -fcoverage-mapping"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fprofile-instr-generate" \
-  -DLIBRIB_BUILD_TOOLS=OFF -DLIBRIB_BUILD_BENCH=OFF ${LIBRIB_CMAKE_ARGS:-} > "$build.configure.log"
+  -DLIBRIB_BUILD_TOOLS=OFF -DLIBRIB_BUILD_BENCH=OFF ${LIBRIB_CMAKE_ARGS:-} > /dev/null
 read -r -a targets <<< "${LIBRIB_FUZZ_TARGETS:-parser binary check format roundtrip gltf obj render}"
 replays=()
 for t in "${targets[@]}"; do replays+=("fuzz_${t}_replay"); done
@@ -38,12 +38,13 @@ for t in "${targets[@]}"; do
   exe="$build/tests/fuzz_${t}_replay"
   dirs=()
   for r in "${roots[@]}"; do
-    for d in "$r/$t" "$r/$t/corpus"; do
-      [[ -d $d ]] && [[ -n $(find "$d" -maxdepth 1 -type f -print -quit) ]] && dirs+=("$d")
-    done
+    # A run-all.sh work directory keeps its corpus in corpus/ (next to logs and findings).
+    d="$r/$t"
+    [[ -d $d/corpus ]] && d="$d/corpus"
+    [[ -d $d ]] && [[ -n $(find "$d" -maxdepth 1 -type f -print -quit) ]] && dirs+=("$d")
   done
   ((${#dirs[@]})) || continue
-  LLVM_PROFILE_FILE="$build/profiles/$t.profraw" "$exe" "${dirs[@]}" > /dev/null
+  LLVM_PROFILE_FILE="$build/profiles/$t.profraw" "$exe" --whole "${dirs[@]}" > /dev/null
   objects+=(-object "$exe")
 done
 "$profdata" merge -sparse "$build"/profiles/*.profraw -o "$build/profiles/fuzz.profdata"

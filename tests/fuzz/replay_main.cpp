@@ -5,13 +5,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
 int main(int argc, char** argv) {
     std::vector<std::filesystem::path> inputs;
+    // --whole: each input as it is, without its prefixes (coverage of a corpus as it is).
+    bool prefixes = true;
     for (int i = 1; i < argc; ++i) {
+        if (std::string_view(argv[i]) == "--whole") {
+            prefixes = false;
+            continue;
+        }
         std::filesystem::path p(argv[i]);
         std::error_code ec;
         if (std::filesystem::is_directory(p, ec)) {
@@ -22,7 +29,7 @@ int main(int argc, char** argv) {
         }
     }
     if (inputs.empty()) {
-        std::fprintf(stderr, "usage: %s <input file or directory>...\n", argv[0]);
+        std::fprintf(stderr, "usage: %s [--whole] <input file or directory>...\n", argv[0]);
         return 2;
     }
     for (const auto& p : inputs) {
@@ -37,7 +44,7 @@ int main(int argc, char** argv) {
         std::fclose(f);
         LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
         // Every prefix too: truncation is where decoders break.
-        for (std::size_t n = 0; n < bytes.size() && bytes.size() <= 4096; ++n)
+        for (std::size_t n = 0; prefixes && n < bytes.size() && bytes.size() <= 4096; ++n)
             LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), n);
     }
     std::printf("replayed %zu inputs\n", inputs.size());
