@@ -2,6 +2,7 @@
 // Expands requests.def into the RequestInfo table, its signatures and the name lookup.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cctype>
 #include <ostream>
 #include <string>
@@ -133,23 +134,40 @@ std::size_t editDistance(std::string_view a, std::string_view b, std::size_t lim
                          bool caseInsensitive) {
     const std::size_t n = a.size(), m = b.size();
     if ((n > m ? n - m : m - n) > limit) return limit + 1;
-    auto eq = [&](char x, char y) {
-        if (caseInsensitive)
-            return std::tolower(static_cast<unsigned char>(x)) ==
-                   std::tolower(static_cast<unsigned char>(y));
-        return x == y;
-    };
-    // Three rows suffice for the optimal-string-alignment distance (adjacent transpositions).
-    std::vector<std::size_t> prev2(m + 1), prev(m + 1), cur(m + 1);
+    // ASCII folding, not std::tolower: names are ASCII, and the locale call per comparison
+    // was most of a parse of a file full of unknown names (each compared with every request).
+    auto fold = [&](char c) { return caseInsensitive && c >= 'A' && c <= 'Z' ? static_cast<char>(c + ('a' - 'A')) : c; };
+    // A lower bound first: an edit changes the byte histogram by at most 2 (a substitution),
+    // so histograms that differ by more than 2 * limit cannot be within the limit. Most
+    // pairs (an unknown name against every request) end here, without the n x m table.
+    // Bytes share 64 buckets: merging buckets only lowers the bound, so it stays valid.
+    std::array<int, 64> histogram{};
+    for (char c : a) ++histogram[static_cast<unsigned char>(fold(c)) & 63];
+    for (char c : b) --histogram[static_cast<unsigned char>(fold(c)) & 63];
+    std::size_t differ = 0;
+    for (int h : histogram) differ += static_cast<std::size_t>(h < 0 ? -h : h);
+    if (differ > 2 * limit) return limit + 1;
+    // Three rows suffice for the optimal-string-alignment distance (adjacent transpositions);
+    // on the stack for names of up to kShort bytes, the heap only beyond.
+    constexpr std::size_t kShort = 64;
+    std::array<std::size_t, 3 * (kShort + 1)> stack;
+    std::vector<std::size_t> heap;
+    std::size_t* rows = stack.data();
+    if (m > kShort) {
+        heap.resize(3 * (m + 1));
+        rows = heap.data();
+    }
+    std::size_t *prev2 = rows, *prev = rows + (m + 1), *cur = rows + 2 * (m + 1);
     for (std::size_t j = 0; j <= m; ++j) prev[j] = j;
     for (std::size_t i = 1; i <= n; ++i) {
         cur[0] = i;
         std::size_t rowMin = cur[0];
+        const char ai = fold(a[i - 1]);
         for (std::size_t j = 1; j <= m; ++j) {
-            std::size_t cost = eq(a[i - 1], b[j - 1]) ? 0 : 1;
+            const char bj = fold(b[j - 1]);
+            std::size_t cost = ai == bj ? 0 : 1;
             cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
-            if (i > 1 && j > 1 && eq(a[i - 1], b[j - 2]) && eq(a[i - 2], b[j - 1]))
-                cur[j] = std::min(cur[j], prev2[j - 2] + 1);
+            if (i > 1 && j > 1 && ai == fold(b[j - 2]) && fold(a[i - 2]) == bj) cur[j] = std::min(cur[j], prev2[j - 2] + 1);
             rowMin = std::min(rowMin, cur[j]);
         }
         if (rowMin > limit) return limit + 1;
@@ -159,12 +177,37 @@ std::size_t editDistance(std::string_view a, std::string_view b, std::size_t lim
     return std::min(prev[m], limit + 1);
 }
 
+namespace {
+/// The bytes a name holds, case folded, one bit per byte value modulo 64.
+std::uint64_t byteMask(std::string_view s) {
+    std::uint64_t mask = 0;
+    for (char c : s) {
+        const auto u = static_cast<unsigned char>(c >= 'A' && c <= 'Z' ? c + ('a' - 'A') : c);
+        mask |= std::uint64_t{1} << (u & 63);
+    }
+    return mask;
+}
+}  // namespace
+
 const RequestInfo* suggestRequest(std::string_view name) {
     // Allow roughly one typo per four characters, at most three.
     std::size_t limit = std::min<std::size_t>(3, std::max<std::size_t>(1, name.size() / 4));
+    // Each edit adds or removes at most two byte values, so a request whose name differs
+    // from `name` in more than 2 * limit of them is too far: skipped without editDistance
+    // (a file of unknown names compares each with every request).
+    static const std::vector<std::uint64_t> masks = [] {
+        std::vector<std::uint64_t> m;
+        for (const RequestInfo& info : allRequests()) m.push_back(byteMask(info.name));
+        return m;
+    }();
+    const std::uint64_t mine = byteMask(name);
     const RequestInfo* best = nullptr;
     std::size_t bestDistance = limit + 1;
+    std::size_t k = 0;
     for (const RequestInfo& info : allRequests()) {
+        const std::uint64_t theirs = masks[k++];
+        const std::size_t lengths = name.size() > info.name.size() ? name.size() - info.name.size() : info.name.size() - name.size();
+        if (lengths > limit || static_cast<std::size_t>(std::popcount(mine ^ theirs)) > 2 * limit) continue;
         std::size_t d = editDistance(name, info.name, limit, true);
         if (d < bestDistance) {
             bestDistance = d;
