@@ -22,16 +22,17 @@ case $tool in
 esac
 
 # 2 GiB of address space (HOSTILE_ADDRESS_LIMIT_KIB: "unlimited" under ASan, which reserves
-# terabytes), 256 MiB per output file, 10 s of wall time (SIGKILL after).
+# terabytes), 256 MiB per output file, 10 s of wall time (HOSTILE_TIME_LIMIT_S; SIGKILL after).
 vlimit=${HOSTILE_ADDRESS_LIMIT_KIB:-2097152}
-( ulimit -v "$vlimit" && ulimit -f 524288 && exec timeout -s KILL 10 "$@" ) >"$out" 2>"$err"
+tlimit=${HOSTILE_TIME_LIMIT_S:-10}
+( ulimit -v "$vlimit" && ulimit -f 524288 && exec timeout -s KILL "$tlimit" "$@" ) >"$out" 2>"$err"
 rc=$?
 
 problems=""
 [ "$clean" = --expect-clean ] && [ "$rc" != 0 ] && problems="$problems; a clean input must exit 0, exited $rc"
 case $rc in
     0|1|2) ;;
-    137) problems="$problems; killed after 10 s (or out of memory)" ;;
+    137) problems="$problems; killed after $tlimit s (or out of memory)" ;;
     *) if [ "$rc" -gt 128 ]; then problems="$problems; died of signal $((rc - 128))"
        else problems="$problems; exit status $rc (expected 0, 1 or 2)"; fi ;;
 esac

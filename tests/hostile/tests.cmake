@@ -7,10 +7,14 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
   target_compile_features(hostile_generate PRIVATE cxx_std_20)
   target_compile_options(hostile_generate PRIVATE ${LIBRIB_WARNING_FLAGS})
   set(_hostile_dir ${CMAKE_CURRENT_BINARY_DIR}/hostile)
-  # ASan reserves terabytes of address space: there, memory is bounded by ASan, not ulimit -v.
-  set(_hostile_env HOSTILE_ADDRESS_LIMIT_KIB=2097152)
-  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
-    set(_hostile_env HOSTILE_ADDRESS_LIMIT_KIB=unlimited)
+  # ASan reserves terabytes of address space: there, memory is bounded by ASan, not ulimit -v,
+  # and the tools run several times slower, so the time limit that the plain build checks
+  # (10 s) is widened. The sanitized run checks for findings, the plain run for the limits.
+  set(_hostile_env HOSTILE_ADDRESS_LIMIT_KIB=2097152 HOSTILE_TIME_LIMIT_S=10)
+  set(_hostile_timeout 60)
+  if(LIBRIB_SANITIZE OR LIBRIB_FUZZ OR CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    set(_hostile_env HOSTILE_ADDRESS_LIMIT_KIB=unlimited HOSTILE_TIME_LIMIT_S=60)
+    set(_hostile_timeout 180)
   endif()
   add_test(NAME "hostile: generate the big inputs" COMMAND hostile_generate ${_hostile_dir}/inputs)
   set_tests_properties("hostile: generate the big inputs" PROPERTIES FIXTURES_SETUP hostile_inputs LABELS hostile)
@@ -62,7 +66,7 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
     add_test(NAME "${_test}"
       COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/run.sh ${_tool} ${_exe_${_tool}} ${_input}
         ${_hostile_dir}/runs/${_tool}-control ${CMAKE_CURRENT_LIST_DIR}/known_failures.txt --expect-clean)
-    set_tests_properties("${_test}" PROPERTIES TIMEOUT 60 LABELS hostile ENVIRONMENT ${_hostile_env})
+    set_tests_properties("${_test}" PROPERTIES TIMEOUT ${_hostile_timeout} LABELS hostile ENVIRONMENT "${_hostile_env}")
   endforeach()
 
   foreach(_input IN LISTS _hostile_inputs)
@@ -81,8 +85,8 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
       add_test(NAME "${_test}"
         COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/run.sh ${_tool} ${_exe_${_tool}} ${_input}
           ${_hostile_dir}/runs/${_tool}-${_name} ${CMAKE_CURRENT_LIST_DIR}/known_failures.txt)
-      set_tests_properties("${_test}" PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77 LABELS hostile
-        ENVIRONMENT ${_hostile_env})
+      set_tests_properties("${_test}" PROPERTIES TIMEOUT ${_hostile_timeout} SKIP_RETURN_CODE 77 LABELS hostile
+        ENVIRONMENT "${_hostile_env}")
       if(_input MATCHES "/inputs/gen_")
         set_tests_properties("${_test}" PROPERTIES FIXTURES_REQUIRED hostile_inputs)
       endif()
