@@ -58,6 +58,12 @@ if [ -n "$problems" ]; then
     exit 1
 fi
 if [ -n "$listed" ]; then
+    # Known failures are failures of the plain build's limits; a sanitized run widens them
+    # (tests.cmake), so there a listed case may pass, and the plain run keeps the list honest.
+    if [ "$vlimit" = unlimited ]; then
+        echo "$tool $name: within the widened limits of a sanitized run (listed in known_failures.txt)"
+        exit 0
+    fi
     echo "$tool $name passes now: remove its line from tests/hostile/known_failures.txt"
     exit 1
 fi
