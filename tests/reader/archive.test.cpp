@@ -21,25 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Parses `file` following archives, as a renderer started in `cwd` (default: the file's
-/// directory) would.
-test::Parsed follow(const fs::path& file, ParseOptions o = {}, const fs::path& cwd = {}) {
-    SourceManager sm;
-    CollectingSink sink;
-    DiagnosticEngine de(sink, sm);
-    o.followArchives = true;
-    o.search.currentDirectory = cwd.empty() ? file.parent_path() : cwd;
-    test::RecordingOptions rec;
-    rec.inputs = true;
-    test::RecordingHandler h(rec);
-    test::Parsed p;
-    auto id = sm.open(file);
-    REQUIRE(id);
-    p.ok = parse(sm, *id, h, de, o);
-    p.lines = h.lines;
-    p.diags = sink.diagnostics;
-    return p;
-}
 
 std::string ids(const test::Parsed& p) {
     std::string out;
@@ -151,7 +132,7 @@ TEST_CASE("archive variables: $VAR and ${VAR} in names and search paths", "[arch
         if (v == "PARTS") return (d.path / "parts").string();
         return std::nullopt;
     };
-    auto p = follow(d.path / "main.rib", o);
+    auto p = test::parseFollowingArchives(d.path / "main.rib", o);
     CHECK(p.diags.empty());
     CHECK(p.lines == V{"> begin 0", "> begin 1", "Sides i:2", "< end 1", "< end 0"});
 }
@@ -165,7 +146,7 @@ TEST_CASE("archive dirmap: paths of another zone are mapped to this one", "[arch
                         "ReadArchive \"//server/share/geo/a.rib\"\n"
                         "ReadArchive \"\\\\\\\\server\\\\share\\\\geo\\\\a.rib\"\n"
                         "ReadArchive \"C:/other/b.rib\"\n");
-    auto p = follow(d.path / "main.rib");
+    auto p = test::parseFollowingArchives(d.path / "main.rib");
     CHECK(p.diags.empty());
     // Both spellings of the UNC path map through the NFS mapping (to one file, one input);
     // the drive path is unjudged and passed on.
@@ -187,7 +168,7 @@ TEST_CASE("archive dirmap: paths of another zone are mapped to this one", "[arch
 TEST_CASE("archive not found: the diagnostic lists the places tried, in order", "[archive]") {
     TempDir d;
     d.write("scenes/main.rib", "Option \"searchpath\" \"archive\" \"lib:@\"\nReadArchive \"nope.rib\"\n");
-    auto p = follow(d.path / "scenes/main.rib", {}, d.path);
+    auto p = test::parseFollowingArchives(d.path / "scenes/main.rib", {}, d.path);
     REQUIRE(p.where() == V{"archive-not-found 2:13"});
     V tried;
     for (const auto& n : p.diags[0].notes) tried.push_back(n.message);
@@ -201,11 +182,11 @@ TEST_CASE("archive: a project checked from its root finds archives relative to i
     TempDir d;
     d.write("scenes/shot.rib", "ReadArchive \"assets/chair.rib\"\n");
     d.write("assets/chair.rib", "Sides 2\n");
-    auto p = follow(d.path / "scenes/shot.rib", {}, d.path);
+    auto p = test::parseFollowingArchives(d.path / "scenes/shot.rib", {}, d.path);
     CHECK(p.diags.empty());
     CHECK(p.lines == V{"> begin 0", "> begin 1", "Sides i:2", "< end 1", "< end 0"});
     // Run from elsewhere it is not found, and the root-relative place is among those tried.
-    p = follow(d.path / "scenes/shot.rib", {}, d.path / "scenes");
+    p = test::parseFollowingArchives(d.path / "scenes/shot.rib", {}, d.path / "scenes");
     CHECK(p.where() == V{"archive-not-found 1:13"});
 }
 
@@ -214,7 +195,7 @@ TEST_CASE("archive: only regular files are read (FIFO, device, directory)", "[ar
     REQUIRE(::mkfifo((d.path / "fifo.rib").c_str(), 0600) == 0);
     std::filesystem::create_directories(d.path / "dir.rib");
     d.write("main.rib", "ReadArchive \"fifo.rib\"\nReadArchive \"/dev/zero\"\nReadArchive \"dir.rib\"\nSides 1\n");
-    auto p = follow(d.path / "main.rib");   // a FIFO without a writer must not block
+    auto p = test::parseFollowingArchives(d.path / "main.rib");   // a FIFO without a writer must not block
     CHECK(p.where() == V{"archive-not-regular 1:13", "archive-not-regular 2:13", "archive-not-regular 3:13"});
     REQUIRE(p.diags.size() == 3);
     CHECK(p.diags[0].message == "archive 'fifo.rib' ('" + (d.path / "fifo.rib").string() +
@@ -243,7 +224,7 @@ TEST_CASE("archive root: nothing outside it is opened, '..' and symbolic links i
                              "ReadArchive \"../outside.rib\"\nReadArchive \"" + (d.path / "outside.rib").string() + "\"\n");
     ParseOptions o;
     REQUIRE(o.search.setRoot(d.path / "root"));
-    auto p = follow(d.path / "root/main.rib", o);
+    auto p = test::parseFollowingArchives(d.path / "root/main.rib", o);
     CHECK(p.where() == V{"archive-outside-root 3:13", "archive-outside-root 4:13", "archive-outside-root 5:13"});
     REQUIRE(p.diags.size() == 3);
     CHECK(p.diags[0].message.find("its real path '" + fs::canonical(d.path / "outside.rib").string() +
@@ -259,12 +240,12 @@ TEST_CASE("archive cycles are found by file identity (hard links, symbolic links
     TempDir d;
     d.write("a.rib", "Sides 1\nReadArchive \"b.rib\"\n");
     fs::create_hard_link(d.path / "a.rib", d.path / "b.rib");   // a.rib reads itself under another name
-    auto p = follow(d.path / "a.rib");
+    auto p = test::parseFollowingArchives(d.path / "a.rib");
     CHECK(p.where() == V{"archive-cycle 2:13"});
 
     d.write("s/x.rib", "Sides 3\nReadArchive \"../loop/s/x.rib\"\n");
     fs::create_directory_symlink(d.path, d.path / "loop");
-    p = follow(d.path / "s/x.rib");
+    p = test::parseFollowingArchives(d.path / "s/x.rib");
     CHECK(p.where() == V{"archive-cycle 2:13"});
     CHECK(p.lines == V{"> begin 0", "Sides i:3", "< end 0"});
 }
@@ -284,7 +265,7 @@ TEST_CASE("archive budgets: fan-out is bounded by reads, requests and bytes, exa
     auto run = [&](ArchiveBudget b) {
         ParseOptions o;
         o.archiveBudget = b;
-        return follow(d.path / "top.rib", o);
+        return test::parseFollowingArchives(d.path / "top.rib", o);
     };
     ArchiveBudget exact;
     exact.maxReads = reads;
@@ -316,7 +297,7 @@ TEST_CASE("archive budgets: a 40-file chain reading each file twice ends at the 
     session.budget.maxReads = 1000;
     ParseOptions o;
     o.archiveSession = &session;
-    auto p = follow(d.path / "top.rib", o);
+    auto p = test::parseFollowingArchives(d.path / "top.rib", o);
     CHECK(ids(p) == "archive-budget;");
     CHECK(session.reads() == 1001);
     CHECK(session.exhausted());
@@ -326,7 +307,7 @@ TEST_CASE("archive zip members: pkg.zip!member.rib is read from the zip", "[arch
     TempDir d;
     d.write("pkg.zip", storedZip({{"geo/a.rib", "Sides 2\n"}, {"big.rib", std::string(4000, ' ') + "Sides 3\n"}}));
     d.write("main.rib", "ReadArchive \"pkg.zip!geo/a.rib\"\nReadArchive \"pkg.zip!missing.rib\"\n");
-    auto p = follow(d.path / "main.rib");
+    auto p = test::parseFollowingArchives(d.path / "main.rib");
     CHECK(p.where() == V{"archive-read-error 2:13"});
     REQUIRE(p.diags.size() == 1);
     CHECK(p.diags[0].message == "zip archive '" + (d.path / "pkg.zip").string() + "' has no member 'missing.rib'");
@@ -336,13 +317,13 @@ TEST_CASE("archive zip members: pkg.zip!member.rib is read from the zip", "[arch
     d.write("big.rib", "ReadArchive \"pkg.zip!big.rib\"\n");
     ParseOptions o;
     o.archiveBudget.maxBytes = 1000;
-    p = follow(d.path / "big.rib", o);
+    p = test::parseFollowingArchives(d.path / "big.rib", o);
     CHECK(ids(p) == "archive-budget;");
 
     // A member reading its own zip member again is a cycle.
     d.write("self.zip", storedZip({{"s.rib", "ReadArchive \"self.zip!s.rib\"\n"}}));
     d.write("self.rib", "ReadArchive \"self.zip!s.rib\"\n");
-    p = follow(d.path / "self.rib");
+    p = test::parseFollowingArchives(d.path / "self.rib");
     CHECK(ids(p) == "archive-cycle;");
 }
 
@@ -351,7 +332,7 @@ TEST_CASE("archive: inline archives of earlier inputs are not looked up as files
     d.write("b.rib", "ReadArchive \"box\"\nReadArchive \"other\"\n");
     ParseOptions o;
     o.search.inlineArchives = {"box"};
-    auto p = follow(d.path / "b.rib", o);
+    auto p = test::parseFollowingArchives(d.path / "b.rib", o);
     CHECK(p.where() == V{"archive-not-found 2:13"});
     CHECK(p.lines == V{"> begin 0", "ReadArchive s:\"box\"", "< end 0"});
 }

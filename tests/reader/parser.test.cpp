@@ -221,24 +221,6 @@ TEST_CASE("call ranges cover the request, values carry their ranges", "[parser]"
 namespace {
 using test::TempDir;
 
-/// Follows archives as a renderer started in the file's directory would.
-test::Parsed parseFileFollowing(const std::filesystem::path& file, ParseOptions o = {}) {
-    SourceManager sm;
-    CollectingSink sink;
-    DiagnosticEngine de(sink, sm);
-    o.followArchives = true;
-    o.search.currentDirectory = file.parent_path();
-    test::RecordingOptions rec;
-    rec.inputs = true;
-    test::RecordingHandler h(rec);
-    test::Parsed p;
-    auto id = sm.open(file);
-    REQUIRE(id);
-    p.ok = parse(sm, *id, h, de, o);
-    p.lines = h.lines;
-    p.diags = sink.diagnostics;
-    return p;
-}
 }  // namespace
 
 TEST_CASE("ReadArchive is followed relative to the including file and search paths", "[parser][archive]") {
@@ -248,7 +230,7 @@ TEST_CASE("ReadArchive is followed relative to the including file and search pat
     d.write("sub/a.rib", "Sphere 1 -1 1 360\nReadArchive \"c.rib\"\n");
     d.write("sub/c.rib", "Sides 1\n");
     d.write("lib/b.rib", "Sides 2\n");
-    auto p = parseFileFollowing(d.path / "main.rib");
+    auto p = test::parseFollowingArchives(d.path / "main.rib");
     CHECK(p.diags.empty());
     CHECK(p.lines == V{"> begin 0", "WorldBegin", "> begin 1", "Sphere f[1 -1 1 360]", "> begin 2", "Sides i:1",
                        "< end 2", "< end 1", "Option s:\"searchpath\" \"archive\"{uniform string}=s[\"lib:&\"]",
@@ -258,7 +240,7 @@ TEST_CASE("ReadArchive is followed relative to the including file and search pat
 TEST_CASE("ReadArchive: not found, cycles, depth limit, inline archives", "[parser][archive]") {
     TempDir d;
     d.write("missing.rib", "ReadArchive \"nope.rib\"\nSides 1\n");
-    auto p = parseFileFollowing(d.path / "missing.rib");
+    auto p = test::parseFollowingArchives(d.path / "missing.rib");
     CHECK(p.where() == V{"archive-not-found 1:13"});
     REQUIRE(p.diags.size() == 1);
     CHECK(p.diags[0].notes.size() == 1);
@@ -266,7 +248,7 @@ TEST_CASE("ReadArchive: not found, cycles, depth limit, inline archives", "[pars
 
     d.write("a.rib", "Sides 1\nReadArchive \"b.rib\"\n");
     d.write("b.rib", "Sides 2\nReadArchive \"a.rib\"\n");
-    p = parseFileFollowing(d.path / "a.rib");
+    p = test::parseFollowingArchives(d.path / "a.rib");
     CHECK(p.where() == V{"archive-cycle 2:13"});
     CHECK(p.lines == V{"> begin 0", "Sides i:1", "> begin 1", "Sides i:2", "< end 1", "< end 0"});
 
@@ -275,11 +257,11 @@ TEST_CASE("ReadArchive: not found, cycles, depth limit, inline archives", "[pars
     d.write("self3.rib", "Sides 3\n");
     ParseOptions o;
     o.archiveBudget.maxDepth = 1;
-    p = parseFileFollowing(d.path / "self.rib", o);
+    p = test::parseFollowingArchives(d.path / "self.rib", o);
     CHECK(p.where() == V{"archive-depth 1:13"});
 
     d.write("inline.rib", "ArchiveBegin \"box\"\nSides 1\nArchiveEnd\nReadArchive \"box\"\n");
-    p = parseFileFollowing(d.path / "inline.rib");
+    p = test::parseFollowingArchives(d.path / "inline.rib");
     CHECK(p.diags.empty());
     CHECK(p.lines == V{"> begin 0", "ArchiveBegin s:\"box\"", "Sides i:1", "ArchiveEnd", "ReadArchive s:\"box\"",
                        "< end 0"});
@@ -292,7 +274,7 @@ TEST_CASE("ReadArchive: undefined variables are passed on, zip members are read"
     d.write("geo.zip", "PK not really a zip");
     ParseOptions o;
     o.search.environment = [](std::string_view) { return std::optional<std::string>{}; };   // nothing defined
-    auto p = parseFileFollowing(d.path / "m.rib", o);
+    auto p = test::parseFollowingArchives(d.path / "m.rib", o);
     CHECK(p.where() == V{"archive-read-error 3:13", "archive-not-found 4:13"});
     REQUIRE(p.diags.size() == 2);
     CHECK(p.diags[1].message == "cannot find zip archive 'gone.zip' (for 'gone.zip!b.rib')");
@@ -312,7 +294,7 @@ TEST_CASE("resolveArchive replaces the default lookup", "[parser][archive]") {
         asked = std::string(name);
         return d.path / "real.rib";
     };
-    auto p = parseFileFollowing(d.path / "m.rib", o);
+    auto p = test::parseFollowingArchives(d.path / "m.rib", o);
     CHECK(asked == "virtual:thing");
     CHECK(p.lines == V{"> begin 0", "> begin 1", "Sides i:2", "< end 1", "< end 0"});
 }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "recording_handler.hpp"
 #include "rib/diagnostics.hpp"
 #include "rib/lexer.hpp"
@@ -70,6 +72,27 @@ struct TempDir {
         std::ofstream(path / name, std::ios::binary) << text;
     }
 };
+
+/// Parses `file` following archives, as a renderer started in `cwd` (default: the file's
+/// directory) would, recording inputs as well as calls.
+inline Parsed parseFollowingArchives(const std::filesystem::path& file, ParseOptions o = {},
+                                     const std::filesystem::path& cwd = {}) {
+    SourceManager sm;
+    CollectingSink sink;
+    DiagnosticEngine de(sink, sm);
+    o.followArchives = true;
+    o.search.currentDirectory = cwd.empty() ? file.parent_path() : cwd;
+    RecordingOptions rec;
+    rec.inputs = true;
+    RecordingHandler h(rec);
+    Parsed p;
+    auto id = sm.open(file);
+    REQUIRE(id);
+    p.ok = parse(sm, *id, h, de, o);
+    p.lines = h.lines;
+    p.diags = sink.diagnostics;
+    return p;
+}
 
 inline std::vector<std::string> linesOf(std::initializer_list<const char*> l) { return {l.begin(), l.end()}; }
 
