@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Renderer budgets (pixels, samples per pixel, triangles per primitive and per frame), each
+// Renderer budgets (pixels, samples per pixel, triangles per primitive and per frame, time), each
 // hit exactly at its limit, and counts that lie about the data present.
 #include <catch2/catch.hpp>
 
@@ -203,23 +203,81 @@ TEST_CASE("the frame triangle budget passes at its limit and skips the primitive
     CHECK(counted);
 }
 
-TEST_CASE("quadrics and points count one triangle each against the budgets", "[render][budget]") {
+TEST_CASE("quadrics and points count their memory, kQuadricTriangleCost triangles each, against the budgets",
+          "[render][budget]") {
+    using rib::render::kQuadricTriangleCost;
     const std::string rib =
         "WorldBegin\nTranslate 0 0 5\nSphere 1 -1 1 360\nPoints \"P\" [0 0 0 1 0 0 2 0 0] \"constantwidth\" [0.1]\nWorldEnd\n";
     {
         RenderFixture f;
-        auto scenes = f.build(rib, triangleBudgets(3, 4));
+        auto scenes = f.build(rib, triangleBudgets(3 * kQuadricTriangleCost, 4 * kQuadricTriangleCost));
         REQUIRE(scenes.size() == 1);
         CHECK(scenes[0].stats.quadrics == 1);
         CHECK(scenes[0].stats.spheres == 3);
         CHECK(errorCount(f) == 0);
     }
+    {
+        RenderFixture f;
+        auto scenes = f.build(rib, triangleBudgets(3 * kQuadricTriangleCost - 1, 4 * kQuadricTriangleCost));
+        REQUIRE(scenes.size() == 1);
+        CHECK(scenes[0].stats.quadrics == 1);
+        CHECK(scenes[0].stats.spheres == 0);
+        CHECK(f.count(DiagCode::RenderPrimitiveBudget) == 1);
+    }
     RenderFixture f;
-    auto scenes = f.build(rib, triangleBudgets(2, 4));
+    auto scenes = f.build(rib, triangleBudgets(3 * kQuadricTriangleCost, 4 * kQuadricTriangleCost - 1));
     REQUIRE(scenes.size() == 1);
     CHECK(scenes[0].stats.quadrics == 1);
     CHECK(scenes[0].stats.spheres == 0);
-    CHECK(f.count(DiagCode::RenderPrimitiveBudget) == 1);
+    CHECK(messageOf(f, DiagCode::RenderFrameBudget) ==
+          "Points would bring the frame to 5 + 15 triangles, over the frame budget of 19 (raise it with ribrender "
+          "--max-frame-triangles); this and later primitives over it are skipped");
+}
+
+TEST_CASE("the build's time budget: past it the frame being built is dropped, with one error", "[render][budget]") {
+    std::string rib = "WorldBegin\nTranslate 0 0 5\n";
+    for (int i = 0; i < 300; ++i) rib += "Sphere 1 -1 1 360\n";
+    rib += "WorldEnd\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\n";
+    {
+        RenderFixture f;
+        auto scenes = f.build(rib);   // the default budget
+        CHECK(scenes.size() == 2);
+        CHECK(f.count(DiagCode::RenderTimeBudget) == 0);
+    }
+    rib::render::BuildOptions o;
+    o.maxSeconds = 1e-9;   // over by the first clock reading, at the 256th request
+    RenderFixture f;
+    auto scenes = f.build(rib, o);
+    CHECK(scenes.empty());
+    REQUIRE(f.count(DiagCode::RenderTimeBudget) == 1);
+    const rib::Diagnostic* d = f.first(DiagCode::RenderTimeBudget);
+    CHECK(d->severity == rib::Severity::Error);
+    CHECK(d->range.line == 256);
+    CHECK(d->message ==
+          "reading and building ran past the time budget of 1e-09 s (raise it with ribrender --max-seconds, "
+          "BuildOptions::maxSeconds); frame 0 and the rest of the input are not rendered");
+}
+
+TEST_CASE("the render's time budget: a frame that runs past it gives no image, with one error", "[render][budget]") {
+    RenderFixture f;
+    auto scenes = f.build("Format 64 64 1\nWorldBegin\nTranslate 0 0 5\nSphere 1 -1 1 360\nWorldEnd\n");
+    REQUIRE(scenes.size() == 1);
+    std::size_t reported = 0;
+    for (const int threads : {1, 2}) {
+        rib::render::RenderOptions ro;
+        ro.threads = threads;
+        const auto rendered = rib::render::render(scenes[0], ro, f.diags);   // the default budget
+        REQUIRE(rendered.has_value());
+        CHECK(rendered->width == 64);
+        CHECK(f.count(DiagCode::RenderTimeBudget) == reported);
+        ro.maxSeconds = 0;   // already past
+        CHECK(rib::render::render(scenes[0], ro).rgba.empty());
+        CHECK_FALSE(rib::render::render(scenes[0], ro, f.diags).has_value());
+        CHECK(f.count(DiagCode::RenderTimeBudget) == ++reported);
+    }
+    CHECK(messageOf(f, DiagCode::RenderTimeBudget) ==
+          "frame 0 ran past the time budget of 0 s (raise it with ribrender --max-seconds, RenderOptions::maxSeconds); "
+          "it is not rendered, no image is written");
 }
 
 TEST_CASE("a bilinear patch is budgeted by its grid before it is built", "[render][budget]") {

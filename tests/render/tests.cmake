@@ -44,4 +44,16 @@ if(TARGET ribrender AND TARGET render_tests)
   add_test(NAME "ribrender: --max-primitive-triangles below a polygon skips it with exit code 1"
            COMMAND sh -c "printf 'Format 4 4 1\\nWorldBegin\\nPolygon \"P\" [0 0 1 1 0 1 1 1 1 0 1 1]\\nWorldEnd\\n' | \"$0\" -q --max-primitive-triangles 1 -o \"$1\" - 2>\"$1.log\"; test $? -eq 1 && grep -q 'render-primitive-budget' \"$1.log\""
                    ${_rr} ${CMAKE_CURRENT_BINARY_DIR}/ribrender_triangles_over.png)
+  # The time budget, hit while building (2^30 instanced spheres: the replay alone takes seconds)
+  # and while rendering (4 M pixels x 256 samples: minutes): exit code 1, the error, no image.
+  add_test(NAME "ribrender: --max-seconds hit while building drops the frame, exit code 1 and no image"
+           COMMAND sh -c "rm -f \"$2\"; \"$0\" -q --max-seconds 0.2 -o \"$2\" \"$1\" 2>\"$2.log\"; test $? -eq 1 && test ! -e \"$2\" && grep -q 'reading and building ran past the time budget of 0.2 s (raise it with ribrender --max-seconds' \"$2.log\""
+                   ${_rr} ${PROJECT_SOURCE_DIR}/corpus/hostile/render-object-instance-doubling.rib
+                   ${CMAKE_CURRENT_BINARY_DIR}/ribrender_time_build.png)
+  add_test(NAME "ribrender: --max-seconds hit while rendering writes no image, exit code 1"
+           COMMAND sh -c "rm -f \"$1\"; printf 'Format 2048 2048 1\\nPixelSamples 16 16\\nWorldBegin\\nTranslate 0 0 5\\nSphere 1 -1 1 360\\nWorldEnd\\n' | \"$0\" -q --threads 1 --max-seconds 0.5 -o \"$1\" - 2>\"$1.log\"; test $? -eq 1 && test ! -e \"$1\" && grep -q 'frame 0 ran past the time budget of 0.[0-9]* s (raise it with ribrender --max-seconds' \"$1.log\""
+                   ${_rr} ${CMAKE_CURRENT_BINARY_DIR}/ribrender_time_render.png)
+  set_tests_properties("ribrender: --max-seconds hit while building drops the frame, exit code 1 and no image"
+                       "ribrender: --max-seconds hit while rendering writes no image, exit code 1"
+                       PROPERTIES TIMEOUT 30)
 endif()

@@ -6,11 +6,13 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -190,6 +192,7 @@ int main(int argc, char** argv) {
     std::uint64_t maxPrimitiveTriangles = render::kDefaultMaxPrimitiveTriangles;
     std::uint64_t maxFrameTriangles = render::kDefaultMaxFrameTriangles;
     int maxSamples = render::kDefaultMaxSamples;
+    double maxSeconds = render::kDefaultMaxSeconds;
     tools::ArchiveCliOptions archiveOptions;
     ProgramLimits programLimits;
     std::uint64_t maxReplayed = render::BuildOptions{}.maxReplayedRequests;
@@ -224,10 +227,17 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     app.add_option("--max-primitive-triangles", maxPrimitiveTriangles,
-                   "budget: triangles one primitive is tessellated into (a quadric or a point counts as one)")
+                   "budget: triangles one primitive is tessellated into (a quadric or a point counts as " +
+                       std::to_string(render::kQuadricTriangleCost) + ", its memory)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    app.add_option("--max-frame-triangles", maxFrameTriangles, "budget: triangles of all the primitives of a frame")
+    app.add_option("--max-frame-triangles", maxFrameTriangles,
+                   "budget: triangles of all the primitives of a frame (a quadric or a point counts as " +
+                       std::to_string(render::kQuadricTriangleCost) + ", its memory)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-seconds", maxSeconds,
+                   "budget: wall-clock seconds of the whole run (reading, building and rendering every frame)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     try {
@@ -282,6 +292,7 @@ int main(int argc, char** argv) {
     build.maxPrimitiveTriangles = maxPrimitiveTriangles;
     build.maxFrameTriangles = maxFrameTriangles;
     build.maxReplayedRequests = maxReplayed;
+    build.maxSeconds = maxSeconds;   // the builder starts its clock now, and it spans the scene callbacks
     build.loadArchive = [&](std::string_view name, const SourceRange& from, RequestHandler& into) {
         std::filesystem::path including;
         if (from.valid()) {
@@ -349,6 +360,7 @@ int main(int argc, char** argv) {
         return true;
     };
 
+    const auto buildStart = Clock::now();
     render::SceneBuilder builder(diags, build);
     render::RenderOptions ropts;
     ropts.samples = samples;
@@ -373,13 +385,16 @@ int main(int argc, char** argv) {
     std::string lastSize;
     int lastSpp = 0;
     builder.setSceneCallback([&](render::Scene&& scene) {
-        if (!render::checkFrameBudgets(scene, ropts, diags)) {
+        // What is left of the run's time budget, in whole milliseconds (the error prints it).
+        ropts.maxSeconds = std::floor((maxSeconds - seconds(Clock::now() - buildStart)) * 1000) / 1000;
+        const auto t0 = Clock::now();
+        std::optional<render::Image> rendered = render::render(scene, ropts, diags);
+        renderTime += seconds(Clock::now() - t0);
+        if (!rendered) {
             ++refused;   // reported; no image
             return;
         }
-        const auto t0 = Clock::now();
-        render::Image img = render::render(scene, ropts);
-        renderTime += seconds(Clock::now() - t0);
+        render::Image& img = *rendered;
         const auto& cam = scene.camera;
         lastSize = std::to_string(img.width) + "x" + std::to_string(img.height);
         lastSpp = samples > 0 ? samples * samples

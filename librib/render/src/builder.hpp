@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "builder_impl.hpp"
+#include "deadline.hpp"
 #include "rib/checked.hpp"
 #include "rib/model/counts.hpp"
 #include "rib/geom/triangulate.hpp"
@@ -89,6 +90,14 @@ struct Impl {
     int archiveDepth = 0;
     std::uint64_t replayedRequests = 0;   ///< from objects and inline archives, against opt.maxReplayedRequests
 
+    // Time budget (opt.maxSeconds): the clock is read every kRequestsPerClockRead requests.
+    static constexpr std::uint32_t kRequestsPerClockRead = 256;
+    Deadline deadline;
+    std::uint32_t requestsSinceClockRead = 0;
+    bool outOfTime = false;   ///< reported; every later request is ignored
+    /// True when the time budget has run out (reported once, at `c`; the world being built is dropped).
+    bool pastDeadline(const Call& c);
+
     // Motion blocks: only the first time sample is used.
     int motionDepth = 0;
     int motionSeen = 0;
@@ -98,7 +107,7 @@ struct Impl {
         std::size_t count = 0;
         std::string instead;
     };
-    std::map<std::string, Thing> things;
+    std::map<std::string, Thing, std::less<>> things;
     bool finished = false;
 
     void request(const Call& c);

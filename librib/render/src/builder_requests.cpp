@@ -67,6 +67,7 @@ void Impl::concat(const Call& c, const Matrix4& m) {
 }
 
 void Impl::request(const Call& c) {
+    if (pastDeadline(c)) return;
     // Object and inline-archive bodies are recorded, not executed.
     if (recording) {
         const bool nestedBegin = c.id == RequestId::ObjectBegin || c.id == RequestId::ArchiveBegin;

@@ -14,6 +14,8 @@
 #include <numbers>
 #include <thread>
 
+#include "deadline.hpp"
+#include "rib/spelling.hpp"
 #include "scene_data.hpp"
 #include "trace.hpp"
 
@@ -276,11 +278,14 @@ bool checkFrameBudgets(const Scene& scene, const RenderOptions& options, Diagnos
     return ok;
 }
 
-Image render(const Scene& scene, const RenderOptions& options) {
+namespace {
+
+// The renderer proper; false (and an empty image) when the time budget ran out first.
+bool renderWithin(const Scene& scene, const RenderOptions& options, Image& img) {
+    const Deadline deadline(options.maxSeconds);
     const Camera& cam = scene.camera;
-    Image img;
     const FrameCost cost = frameCost(scene, options);
-    if (cost.pixels() > options.maxPixels || cost.samples() > options.maxSamples) return img;   // over a budget
+    if (cost.pixels() > options.maxPixels || cost.samples() > options.maxSamples) return true;   // over a budget
     img.xres = std::max(1, cam.xres);
     img.yres = std::max(1, cam.yres);
     const auto px = cam.cropPixels(options.crop ? *options.crop : cam.crop);
@@ -291,7 +296,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
     const std::size_t npix = static_cast<std::size_t>(cost.pixels());
     img.rgba.assign(npix * 4, 0.0f);
     img.depth.assign(npix, static_cast<float>(std::min(cam.farClip, 3.0e38)));
-    if (npix == 0) return img;
+    if (npix == 0) return true;
 
     RayCamera rc;
     rc.perspective = cam.projection == ProjectionKind::Perspective;
@@ -314,12 +319,17 @@ Image render(const Scene& scene, const RenderOptions& options) {
     // In 64 bits: a width near 2^31 (a raised budget) must not wrap the tile count.
     const std::int64_t tilesX64 = (std::int64_t{img.width} + kTile - 1) / kTile;
     const std::int64_t tilesY64 = (std::int64_t{img.height} + kTile - 1) / kTile;
-    if (tilesX64 * tilesY64 > std::numeric_limits<int>::max()) return Image{};
+    if (tilesX64 * tilesY64 > std::numeric_limits<int>::max()) {
+        img = Image{};
+        return true;
+    }
     const int tilesX = static_cast<int>(tilesX64), ntiles = static_cast<int>(tilesX64 * tilesY64);
     // Tiles are handed out dynamically; the two counters sit on separate cache lines.
     alignas(64) std::atomic<int> nextTile{0};
     alignas(64) std::atomic<int> doneTiles{0};
     std::mutex progressMutex;
+    // Set by the first worker to see the deadline pass; every worker stops at its next pixel.
+    std::atomic<bool> outOfTime{false};
     const double invGamma = cam.gamma > 0 ? 1.0 / cam.gamma : 1.0;
 
     auto worker = [&] {
@@ -327,7 +337,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
         std::vector<Sample> buf(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh) * static_cast<std::size_t>(spp));
         for (;;) {
             const int tile = nextTile.fetch_add(1);
-            if (tile >= ntiles) break;
+            if (tile >= ntiles || outOfTime.load(std::memory_order_relaxed)) break;
             const int tx0 = img.x0 + (tile % tilesX) * kTile, ty0 = img.y0 + (tile / tilesX) * kTile;
             const int tx1 = std::min(tx0 + kTile, img.x0 + img.width), ty1 = std::min(ty0 + kTile, img.y0 + img.height);
             // Samples of the tile plus the filter margin; every pixel's samples depend only on
@@ -335,6 +345,12 @@ Image render(const Scene& scene, const RenderOptions& options) {
             const int sx0 = tx0 - mx, sy0 = ty0 - my, sx1 = tx1 + mx, sy1 = ty1 + my;
             for (int y = sy0; y < sy1; ++y)
                 for (int x = sx0; x < sx1; ++x) {
+                    // A pixel costs at least its samples' rays, far more than reading the clock.
+                    if (outOfTime.load(std::memory_order_relaxed)) return;
+                    if (deadline.passed()) {
+                        outOfTime.store(true, std::memory_order_relaxed);
+                        return;
+                    }
                     Pcg32 rng(pixelSeed(options.seed, x, y));
                     Sample* ps = &buf[(static_cast<std::size_t>(y - sy0) * static_cast<std::size_t>(bw) + static_cast<std::size_t>(x - sx0)) * static_cast<std::size_t>(spp)];
                     for (int j = 0; j < ny; ++j)
@@ -393,6 +409,32 @@ Image render(const Scene& scene, const RenderOptions& options) {
         pool.reserve(static_cast<std::size_t>(threads));
         for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
         for (auto& t : pool) t.join();
+    }
+    if (outOfTime.load()) {
+        img = Image{};
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+Image render(const Scene& scene, const RenderOptions& options) {
+    Image img;
+    renderWithin(scene, options, img);
+    return img;
+}
+
+std::optional<Image> render(const Scene& scene, const RenderOptions& options, DiagnosticEngine& diags) {
+    if (!checkFrameBudgets(scene, options, diags)) return std::nullopt;
+    Image img;
+    if (!renderWithin(scene, options, img)) {
+        diags.report(DiagCode::RenderTimeBudget, SourceRange{},
+                     "frame " + std::to_string(scene.index) + " ran past the time budget of " +
+                         doubleText(options.maxSeconds) +
+                         " s (raise it with ribrender --max-seconds, RenderOptions::maxSeconds); it is not rendered, "
+                         "no image is written");
+        return std::nullopt;
     }
     return img;
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "builder.hpp"
+#include "rib/spelling.hpp"
 #include "rib/geom/triangulate.hpp"
 #include "rib/model/state.hpp"
 
@@ -143,7 +144,7 @@ std::vector<std::string> SceneBuilder::standInSummary() const { return m_impl->s
 
 namespace detail {
 
-Impl::Impl(DiagnosticEngine& d, BuildOptions o) : diags(d), opt(std::move(o)) {
+Impl::Impl(DiagnosticEngine& d, BuildOptions o) : diags(d), opt(std::move(o)), deadline(opt.maxSeconds) {
     attr.surface.kind = SurfaceKind::Default;
     attr.ubasis = namedBasis("bezier", nullptr);
     attr.vbasis = attr.ubasis;
@@ -170,10 +171,28 @@ std::vector<std::string> Impl::summary() const {
     return out;
 }
 
+bool Impl::pastDeadline(const Call& c) {
+    if (outOfTime) return true;
+    if (++requestsSinceClockRead < kRequestsPerClockRead) return false;
+    requestsSinceClockRead = 0;
+    if (!deadline.passed()) return false;
+    outOfTime = true;
+    diags.report(DiagCode::RenderTimeBudget, c.range,
+                 "reading and building ran past the time budget of " + doubleText(opt.maxSeconds) +
+                     " s (raise it with ribrender --max-seconds, BuildOptions::maxSeconds); " +
+                     (inWorld ? "frame " + std::to_string(worldIndex) + " and the rest of the input are"
+                              : std::string("the rest of the input is")) +
+                     " not rendered");
+    // No partial frame: the world being built is dropped with its memory.
+    data.reset();
+    refs = {}, rlo = {}, rhi = {};
+    return true;
+}
+
 void Impl::finish() {
     if (finished) return;
     finished = true;
-    if (implicitWorld && inWorld) {
+    if (implicitWorld && inWorld && !outOfTime) {
         endWorld();
         if (!stack.empty()) attr = stack.back().attr, ctm = stack.back().ctm, stack.pop_back();
     }
@@ -415,13 +434,15 @@ void Impl::quadric(const Call& c, QuadricKind kind) {
         ++stats.skipped;
         return;
     }
+    // Before its primitive variables are read: a file of millions of quadrics over the budget
+    // costs a count each.
+    if (!admitTriangles(c, ctm.isAffine() ? kQuadricTriangleCost : 2 * kQuadricMeshSegments * kQuadricMeshSegments)) return;
     ClassCounts counts{1, 4, 4, 4};
     cornerColors(c, counts, q.Cs, q.Os, {0, 1, 2, 3});
     q.st = attr.st;
     if (auto st = primvar(c, "st", 2, counts); st && st->storage != StorageClass::Constant &&
                                                  st->storage != StorageClass::Uniform)
         for (std::size_t k = 0; k < 8; ++k) q.st[k] = st->values[k];
-    if (!admitTriangles(c, ctm.isAffine() ? 1 : 2 * kQuadricMeshSegments * kQuadricMeshSegments)) return;
     q.material = currentMaterial();
     q.twoSided = attr.sides != 1;
     if (!ctm.isAffine()) {
@@ -652,11 +673,21 @@ bool Impl::fitsPrimitiveBudget(std::uint64_t triangles) const { return triangles
 
 bool Impl::admitTriangles(const Call& c, std::uint64_t triangles) {
     // One error per budget (at the first primitive over it); the others are counted in the
-    // stand-in summary, so a file of a million such primitives does not print a million lines.
-    const std::string name(c.name());
+    // stand-in summary, so a file of a million such primitives does not print a million lines,
+    // nor build a million messages: after the first, a primitive over a budget is only counted.
+    const auto countedAgain = [&](std::string_view key) {
+        const auto it = things.find(key);
+        if (it == things.end()) return false;
+        ++it->second.count;
+        return true;
+    };
+    constexpr std::string_view kPrimitiveKey = "over the per-primitive triangle budget";
+    constexpr std::string_view kFrameKey = "over the frame triangle budget";
     if (!fitsPrimitiveBudget(triangles)) {
         ++stats.skipped;
-        note("over the per-primitive triangle budget", c.range, DiagCode::RenderPrimitiveBudget,
+        if (countedAgain(kPrimitiveKey)) return false;
+        const std::string name(c.name());
+        note(std::string(kPrimitiveKey), c.range, DiagCode::RenderPrimitiveBudget,
              name + " would be tessellated into " + std::to_string(triangles) +
                  " triangles, over the per-primitive budget of " + std::to_string(opt.maxPrimitiveTriangles) +
                  " (raise it with ribrender --max-primitive-triangles); skipped",
@@ -665,7 +696,9 @@ bool Impl::admitTriangles(const Call& c, std::uint64_t triangles) {
     }
     if (triangles > opt.maxFrameTriangles || frameTriangles > opt.maxFrameTriangles - triangles) {
         ++stats.skipped;
-        note("over the frame triangle budget", c.range, DiagCode::RenderFrameBudget,
+        if (countedAgain(kFrameKey)) return false;
+        const std::string name(c.name());
+        note(std::string(kFrameKey), c.range, DiagCode::RenderFrameBudget,
              name + " would bring the frame to " + std::to_string(frameTriangles) + " + " +
                  std::to_string(triangles) + " triangles, over the frame budget of " +
                  std::to_string(opt.maxFrameTriangles) +

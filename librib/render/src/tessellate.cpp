@@ -380,7 +380,8 @@ void Impl::points(const Call& c) {
     const Param* cw = c.param("constantwidth");
     const double constantWidth = cw && !cw->value.floats.empty() ? cw->value.floats[0] : 1.0;
     auto Cs = primvar(c, "Cs", 3, counts), Os = primvar(c, "Os", 3, counts);
-    if (!admitTriangles(c, n)) return;   // one sphere per point
+    // One sphere per point (n is at most the floats present, so the product cannot wrap).
+    if (!admitTriangles(c, std::uint64_t{n} * kQuadricTriangleCost)) return;
     const std::uint32_t material = currentMaterial();
     const double sign = orientationSign();
     const Matrix4 base = ctm;

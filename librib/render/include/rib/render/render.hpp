@@ -38,6 +38,10 @@ struct RenderOptions {
     /// pixels, or that takes more samples per pixel (x samples times y samples), is refused.
     std::uint64_t maxPixels = kDefaultMaxPixels;
     int maxSamples = kDefaultMaxSamples;
+    /// Time budget: wall-clock seconds one render() call may take (kDefaultMaxSeconds, in
+    /// scene.hpp). Checked before each pixel's samples; a frame that runs past it gives no
+    /// image (never a partial one).
+    double maxSeconds = kDefaultMaxSeconds;
 };
 
 /// What a frame costs against the budgets: the pixels rendered (the crop region) and the
@@ -56,8 +60,12 @@ bool checkFrameBudgets(const Scene& scene, const RenderOptions& options, Diagnos
 
 /// Renders the crop region of the scene. Never throws; an empty scene renders black. A frame
 /// over the budgets is not rendered: the result is an empty image (width = height = 0), and
-/// checkFrameBudgets() says why.
+/// checkFrameBudgets() says why; so is one that runs past options.maxSeconds.
 Image render(const Scene& scene, const RenderOptions& options = {});
+/// render(), reporting why a frame gives no image: the pixel and sample budgets
+/// (checkFrameBudgets) and the time budget (render-time-budget, an error naming the budget and
+/// how to raise it). nullopt when there is no image.
+std::optional<Image> render(const Scene& scene, const RenderOptions& options, DiagnosticEngine& diags);
 
 /// RISpec pixel filter value at offset (x, y) pixels from the pixel centre (facts §7.4);
 /// 0 outside |x| <= xwidth/2, |y| <= ywidth/2.

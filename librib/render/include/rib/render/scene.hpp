@@ -102,6 +102,13 @@ using TextureResolver = std::function<std::optional<std::filesystem::path>(std::
 /// primitive is the depth at which subdivision surfaces always stopped (1M quads).
 inline constexpr std::uint64_t kDefaultMaxPrimitiveTriangles = std::uint64_t{1} << 21;
 inline constexpr std::uint64_t kDefaultMaxFrameTriangles = std::uint64_t{1} << 22;
+/// What an analytic quadric, and each point of Points (a sphere), counts against the triangle
+/// budgets: its resident memory, about 930 bytes (the quadric with its bound and BVH share;
+/// measured like the triangle's 220: 2^19 and 2^20 instanced spheres, peak 482 and 946 MiB),
+/// is that of 5 triangles.
+inline constexpr std::uint64_t kQuadricTriangleCost = 5;
+/// Time budget default (docs/ribrender.md, "Budgets"): ten minutes of wall-clock time.
+inline constexpr double kDefaultMaxSeconds = 600;
 
 struct BuildOptions {
     /// Tessellation tolerance in raster pixels for patches, NURBS, subdivision surfaces and
@@ -119,11 +126,16 @@ struct BuildOptions {
     int onlyFrame = -1;
     /// Tessellation budgets (docs/ribrender.md, "Budgets"), checked before a primitive's
     /// triangles are allocated: the triangles one primitive may become, and all primitives of
-    /// a frame together (each analytic quadric and each point of Points counts as one). A
-    /// primitive over either is skipped with an error; a subdivision surface is refined only
-    /// as deep as the per-primitive budget allows.
+    /// a frame together (each analytic quadric and each point of Points counts as
+    /// kQuadricTriangleCost, its memory). A primitive over either is skipped with an error; a
+    /// subdivision surface is refined only as deep as the per-primitive budget allows.
     std::uint64_t maxPrimitiveTriangles = kDefaultMaxPrimitiveTriangles;
     std::uint64_t maxFrameTriangles = kDefaultMaxFrameTriangles;
+    /// Time budget: wall-clock seconds from the builder's construction (scene callbacks, which
+    /// render, included). Checked every few requests; past it one render-time-budget error is
+    /// reported and every later request is ignored, so the world block being built gives no
+    /// Scene (no partial frame).
+    double maxSeconds = kDefaultMaxSeconds;
 };
 
 /// A request sink that builds Scenes. Each WorldEnd completes one Scene, handed to
