@@ -36,7 +36,7 @@ if(TARGET rib_geom)
 endif()
 if(TARGET rib_import)
   string(APPEND LIBRIB_CONFIG_DEPENDENCIES
-    "find_dependency(TinyGLTF)\nfind_dependency(OpenMesh CONFIG)\n")
+    "find_dependency(TinyGLTF)\nfind_dependency(OpenMesh CONFIG)\nfind_dependency(draco CONFIG)\n")
 endif()
 if(TARGET rib_render)
   string(APPEND LIBRIB_CONFIG_DEPENDENCIES

@@ -97,7 +97,6 @@ const std::map<std::string, DiagCode> kInvalidGltf = {
     {"AllIndicesOutOfRange.gltf", DiagCode::GltfIndexOutOfRange},
     {"RecursiveNodes.gltf", DiagCode::GltfNodeCycle},
     {"WrongJsonLength.glb", DiagCode::GltfLoadFailed},
-    {"Box_Draco.glb", DiagCode::GltfRequiredExtension},
 };
 
 }  // namespace
@@ -135,7 +134,7 @@ TEST_CASE("every shared-corpus glTF converts with the source's counts", "[import
         CHECK(r.ok);
         CHECK(r.errors() == 0);
         tinygltf::Model m;
-        REQUIRE(rib::test::loadReference(f, m));
+        REQUIRE(rib::test::loadReference(rib::test::uncompressedTwin(f), m));
         auto want = expectedCounts(m);
         CHECK(r.stats.faces == want.faces);
         CHECK(r.stats.vertices == want.vertices);

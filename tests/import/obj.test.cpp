@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include "corpus.hpp"
 #include "import_util.hpp"
@@ -111,4 +113,27 @@ TEST_CASE("OBJ bad input: every problem with file, line and column, never a cras
     REQUIRE(polys.size() == 1);
     CHECK(polys[0] == R"(PointsPolygons i[3 3] i[0 1 2 0 1 2] "P"{vertex point}=f[0 0 0 1 0 0 0 0 0])");
     CHECK(r.lines.back() == "WorldEnd");
+}
+
+TEST_CASE("OBJ values beyond the float range are errors like inf, tiny ones round to zero", "[import][obj]") {
+    const auto dir = std::filesystem::temp_directory_path() / "librib-obj-float-range";
+    std::filesystem::create_directories(dir);
+    const auto file = dir / "range.obj";
+    {
+        std::ofstream out(file, std::ios::binary);
+        out << "v 0 0 0\nv 1e39 0 0\nv 0 -3.5e38 0\nv 1 0 1e-50\nv 0 1 0\nf 1 4 5\n";
+    }
+    auto r = runObj(file);
+    CHECK_FALSE(r.ok);
+    std::vector<std::string> where;
+    for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
+        CHECK(r.diagnostics[i].code == DiagCode::ObjMalformed);
+        CHECK(r.diagnostics[i].message.find("32-bit float") != std::string::npos);
+        where.push_back(r.locations[i].substr(r.locations[i].find("range.obj")));
+    }
+    CHECK(where == std::vector<std::string>{"range.obj:2:3", "range.obj:3:5"});
+    // 1e-50 is below the smallest float: read as 0, no diagnostic.
+    auto polys = r.starting("PointsPolygons ");
+    REQUIRE(polys.size() == 1);
+    CHECK(polys[0].find("f[0 0 0 1 0 0 0 1 0]") != std::string::npos);
 }

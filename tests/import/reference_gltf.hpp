@@ -32,6 +32,18 @@ inline bool loadReference(const std::filesystem::path& p, tinygltf::Model& m, st
     return ok;
 }
 
+/// The reference reader for `p`: a Khronos sample's glTF-Draco/<Name>_Draco.glb is checked
+/// against its glTF-Binary/<Name>.glb (the same asset uncompressed), as tinygltf has no Draco
+/// decoder; every other file against itself.
+inline std::filesystem::path uncompressedTwin(const std::filesystem::path& p) {
+    const std::string stem = p.stem().string();
+    const std::string suffix = "_Draco";
+    if (p.parent_path().filename() != "glTF-Draco" || stem.size() <= suffix.size() ||
+        stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) != 0)
+        return p;
+    return p.parent_path().parent_path() / "glTF-Binary" / (stem.substr(0, stem.size() - suffix.size()) + ".glb");
+}
+
 inline glm::dmat4 localMatrix(const tinygltf::Node& n) {
     if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());
     glm::dmat4 t(1.0), r(1.0), s(1.0);

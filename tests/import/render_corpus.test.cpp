@@ -197,9 +197,17 @@ void checkFraming(const Rendered& r, const ref::Scene& s) {
     CHECK(r.perspective);
     CHECK(r.fov == Approx(45.0).margin(1e-4));
     glm::dmat3 rot(r.worldToCamera);
-    for (int c = 0; c < 3; ++c)
-        for (int k = 0; k < 3; ++k) CHECK(rot[c][k] == Approx(c == k ? (c == 2 ? -1.0 : 1.0) : 0.0).margin(1e-6));
     Bounds b = bounds(s);
+    // The camera looks down -Z, or down -Y / -X at an asset flat across Y / X (extent at
+    // most 1% of the largest; import/common.hpp framingCamera): rows of the expected
+    // world-to-camera rotation, camera space being left-handed (+Z into the image).
+    const glm::dvec3 e = b.hi - b.lo;
+    const double largest = std::max({e.x, e.y, e.z});
+    glm::dmat3 want(1, 0, 0, 0, 1, 0, 0, 0, -1);
+    if (e.z > 0.01 * largest && e.y <= 0.01 * largest) want = glm::dmat3(1, 0, 0, 0, 0, -1, 0, -1, 0);
+    else if (e.z > 0.01 * largest && e.x <= 0.01 * largest) want = glm::dmat3(0, 0, -1, 0, 1, 0, -1, 0, 0);
+    for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k) CHECK(rot[c][k] == Approx(want[c][k]).margin(1e-6));
     auto centre = r.camera.raster(r.camera.clip(b.centre()));
     CHECK(centre.x == Approx(r.camera.width / 2.0).margin(0.05 * r.camera.width));
     CHECK(centre.y == Approx(r.camera.height / 2.0).margin(0.05 * r.camera.height));
@@ -337,7 +345,8 @@ void verifyOblique(Import&& import, const ref::Scene& s, bool mustCover) {
 }  // namespace
 
 // Not rendered, because they do not convert (corpus.test.cpp checks their errors): the
-// Invalid_* samples and the Draco-compressed Box. Each file is rendered through every camera
+// Invalid_* samples. A Draco-compressed file is compared with the reference rendering of its
+// uncompressed twin (tinygltf, the reference reader, cannot read it). Each file is rendered through every camera
 // it has (projected with the source camera) or the default framing camera (projected with
 // the camera the converter wrote, checked against the framing rule), and through the test's
 // own oblique camera.
@@ -348,12 +357,12 @@ TEST_CASE("every shared-corpus glTF renders as its source projects", "[import][r
     std::size_t verified = 0, skipped = 0;
     for (const auto& f : files) {
         std::string rel = fs::relative(f, rib::test::sharedCorpus()).generic_string();
-        if (rel.find("/Invalid_") != std::string::npos || rel.find("Draco") != std::string::npos) {
+        if (rel.find("/Invalid_") != std::string::npos) {
             ++skipped;
             continue;
         }
         tinygltf::Model m;
-        REQUIRE(rib::test::loadReference(f, m));
+        REQUIRE(rib::test::loadReference(rib::test::uncompressedTwin(f), m));
         auto scene = ref::fromGltf(m);
         REQUIRE_FALSE(scene.empty());
         std::vector<int> cameras;
@@ -378,7 +387,7 @@ TEST_CASE("every shared-corpus glTF renders as its source projects", "[import][r
         }, scene, true);
         ++verified;
     }
-    CHECK(skipped == 6);
+    CHECK(skipped == 5);
     CHECK(verified == files.size() - skipped);
 }
 

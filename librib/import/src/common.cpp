@@ -21,6 +21,26 @@ void Bound::addTransformed(const Bound& b, const Matrix4& m) {
         add(xformPoint({(c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z}, m));
 }
 
+int planarAxis(const Bound& bound) {
+    if (bound.empty()) return -1;
+    const double e[3] = {bound.hi.x - bound.lo.x, bound.hi.y - bound.lo.y, bound.hi.z - bound.lo.z};
+    const double largest = std::max({e[0], e[1], e[2]});
+    if (!(largest > 0) || e[2] <= 0.01 * largest) return -1;   // flat in Z (or a point): the default view faces it
+    if (e[1] <= 0.01 * largest) return 1;
+    if (e[0] <= 0.01 * largest) return 0;
+    return -1;
+}
+
+namespace {
+Matrix4 rowsOf(const Vec3& x, const Vec3& y, const Vec3& z) {
+    Matrix4 m;
+    const Vec3* rows[3] = {&x, &y, &z};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m.m[static_cast<std::size_t>(i * 4 + j)] = (*rows[i])[j];
+    return m;
+}
+}  // namespace
+
 CameraDesc framingCamera(const Bound& bound, double aspect) {
     CameraDesc cam;
     cam.name = "default";
@@ -41,7 +61,16 @@ CameraDesc framingCamera(const Bound& bound, double aspect) {
     double half = cam.yfov / 2;
     if (cam.aspect < 1) half = std::atan(std::tan(half) * cam.aspect);
     double dist = 1.05 * r / std::sin(half);
-    cam.cameraToWorld = Matrix4::translate(c[0], c[1], c[2] + dist);
+    // The camera looks down -Z, except at an asset that is flat across X or Y (a ground plane
+    // in XZ), which would be seen edge-on: it looks down that thin axis instead, from its
+    // positive side, keeping a right-handed frame with the image's x along a world axis.
+    const int thin = planarAxis(bound);
+    Matrix4 view;   // rows: the camera's x, y and z axes in world space
+    if (thin == 1) view = rowsOf({1, 0, 0}, {0, 0, -1}, {0, 1, 0});   // from +Y, -Z up in the image
+    if (thin == 0) view = rowsOf({0, 0, -1}, {0, 1, 0}, {1, 0, 0});   // from +X, +Y up
+    std::array<double, 3> eye = c;
+    eye[static_cast<std::size_t>(thin < 0 ? 2 : thin)] += dist;
+    cam.cameraToWorld = view * Matrix4::translate(eye[0], eye[1], eye[2]);
     cam.znear = std::max(dist - r * 1.1, dist * 1e-3);
     cam.zfar = (dist + r) * 2;
     return cam;

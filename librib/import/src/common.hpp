@@ -43,7 +43,13 @@ struct CameraDesc {
     std::string name;
 };
 
-/// A camera that frames `bound` from the +Z side (looking down -Z), 45 degrees vertically.
+/// 1 when `bound` is flat across Y (its Y extent at most 1% of the largest), 0 when flat
+/// across X, else -1 (including flat across Z, which the default view already faces).
+int planarAxis(const Bound& bound);
+
+/// A camera that frames `bound` from the +Z side (looking down -Z), 45 degrees vertically;
+/// a bound flat across X or Y (planarAxis) is framed from the +X or +Y side instead, so a
+/// plane is never seen edge-on.
 CameraDesc framingCamera(const Bound& bound, double aspect);
 
 /// Everything before WorldBegin: Format, Projection, ScreenWindow, Clipping, Display and the

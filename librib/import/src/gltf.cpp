@@ -18,6 +18,7 @@
 #include <cerrno>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -28,6 +29,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "draco.hpp"
 #include "json_locator.hpp"
 #include "rib/checked.hpp"
 
@@ -47,7 +49,8 @@ using Path = std::vector<JsonStep>;
 // Extensions whose meaning the importer carries into RIB (docs/import.md lists how).
 bool honoured(std::string_view ext) {
     return ext == "KHR_lights_punctual" || ext == "KHR_mesh_quantization" ||
-           ext == "KHR_texture_transform" || ext == "KHR_materials_unlit";
+           ext == "KHR_texture_transform" || ext == "KHR_materials_unlit" ||
+           ext == "KHR_draco_mesh_compression";
 }
 
 // Images are referenced by path in RIB and never decoded here; tinygltf would otherwise need
@@ -304,10 +307,20 @@ private:
         bool normalized = false;
     };
     bool accessorView(int index, const Path& where, View& v);
+    /// `need` bytes at `offset` into bufferView `bvIndex`, or nullptr after an error at
+    /// `where` (`what` names the data in the message).
+    const unsigned char* viewBytes(int bvIndex, std::uint64_t offset, std::uint64_t need, const Path& where,
+                                   const std::string& what);
+    /// KHR_draco_mesh_compression: decodes the primitive's Draco bufferView into
+    /// m_decoded, the data of its attribute and index accessors.
+    bool decodeDraco(const tinygltf::Primitive& p, const Path& where);
     template <class T>
     bool readAccessor(int index, const Path& where, std::vector<T>& out, int& comps);
     /// readAccessor for float attributes, as a view of the buffer where that is exact.
     bool readFloats(int index, const Path& where, Floats& out, int& comps);
+    /// False, with an error at the accessor, if a float of `values` is NaN or infinite:
+    /// glTF forbids them, and RIB has no NaN (an infinity would become ±1e39).
+    bool finiteValues(int index, std::span<const float> values, int comps);
     bool extract(int mesh, int prim, const std::vector<double>& weights, Geometry& g);
 
     // --- emission
@@ -328,7 +341,16 @@ private:
     std::filesystem::path m_dir;
     ImportStats m_stats;
     std::set<std::string> m_once;
-    std::map<std::pair<int, int>, int> m_objectHandles;   // (mesh, primitive) -> ObjectBegin handle
+    std::map<std::pair<int, int>, int> m_objectHandles;
+    /// Accessor data a Draco-compressed primitive supplies (glTF: the extension's data
+    /// replaces the accessors'), by accessor index, while that primitive is extracted.
+    struct Decoded {
+        int comps = 0;
+        std::vector<float> floats;
+        std::vector<std::uint32_t> indices;
+        bool isIndex = false;
+    };
+    std::map<int, Decoded> m_decoded;   // (mesh, primitive) -> ObjectBegin handle
     std::size_t m_animations = 0;
     int m_nextObject = 1;
     int m_nextLight = 1;
@@ -341,12 +363,8 @@ bool GltfImporter::checkExtensions() {
     for (std::size_t i = 0; i < m.extensionsRequired.size(); ++i) {
         const std::string& ext = m.extensionsRequired[i];
         if (honoured(ext)) continue;
-        std::string why = ext == "KHR_draco_mesh_compression"
-                              ? " (Debian's tinygltf 2.7 is built without the Draco decoder, so "
-                                "compressed primitives cannot be read)"
-                              : "";
         report(DiagCode::GltfRequiredExtension, {"extensionsRequired", i},
-               "glTF extension '" + ext + "' is required but not supported" + why);
+               "glTF extension '" + ext + "' is required but not supported");
         ok = false;
     }
     for (std::size_t i = 0; i < m.extensionsUsed.size(); ++i) {
@@ -600,8 +618,110 @@ bool GltfImporter::accessorView(int index, const Path& where, View& v) {
     return true;
 }
 
+const unsigned char* GltfImporter::viewBytes(int bvIndex, std::uint64_t offset, std::uint64_t need, const Path& where,
+                                             const std::string& what) {
+    if (bvIndex < 0 || static_cast<std::size_t>(bvIndex) >= m.bufferViews.size()) {
+        report(DiagCode::GltfBadReference, where,
+               "the bufferView " + std::to_string(bvIndex) + " of the " + what + " does not exist");
+        return nullptr;
+    }
+    const auto& bv = m.bufferViews[static_cast<std::size_t>(bvIndex)];
+    const auto viewEnd = checkedAdd(bv.byteOffset, bv.byteLength);
+    const auto readEnd = checkedAdd(offset, need);
+    if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size() || !viewEnd ||
+        *viewEnd > m.buffers[static_cast<std::size_t>(bv.buffer)].data.size() || !readEnd || *readEnd > bv.byteLength) {
+        report(DiagCode::GltfAccessorBounds, where, "the " + what + " read outside their buffer");
+        return nullptr;
+    }
+    return m.buffers[static_cast<std::size_t>(bv.buffer)].data.data() + bv.byteOffset + offset;
+}
+
+bool GltfImporter::decodeDraco(const tinygltf::Primitive& p, const Path& where) {
+    Path ep = where;
+    ep.insert(ep.end(), {"extensions", "KHR_draco_mesh_compression"});
+    const tinygltf::Value& ext = p.extensions.at("KHR_draco_mesh_compression");
+    if (!ext.IsObject() || !ext.Has("bufferView") || !ext.Get("bufferView").IsNumber() || !ext.Has("attributes") ||
+        !ext.Get("attributes").IsObject()) {
+        report(DiagCode::GltfInvalidValue, ep, "KHR_draco_mesh_compression needs a bufferView and an attributes object");
+        return false;
+    }
+    if (p.mode >= 0 && p.mode != TINYGLTF_MODE_TRIANGLES) {
+        // The extension also allows TRIANGLE_STRIP, whose decoded faces do not say which
+        // strip they came from; no exporter we know writes it.
+        report(DiagCode::GltfInvalidValue, ep, "a Draco-compressed primitive is read only in mode TRIANGLES");
+        return false;
+    }
+    const int bv = ext.Get("bufferView").GetNumberAsInt();
+    Path bvp = ep;
+    bvp.emplace_back("bufferView");
+    if (bv < 0 || static_cast<std::size_t>(bv) >= m.bufferViews.size()) {
+        report(DiagCode::GltfBadReference, bvp, "bufferView " + std::to_string(bv) + " does not exist");
+        return false;
+    }
+    const std::size_t length = m.bufferViews[static_cast<std::size_t>(bv)].byteLength;
+    const unsigned char* bytes = viewBytes(bv, 0, length, bvp, "Draco data");
+    if (!bytes) return false;
+    // glTF attribute name -> Draco unique id; only attributes the primitive also lists are
+    // read (the extension's data stands in for those accessors).
+    const tinygltf::Value& attrs = ext.Get("attributes");
+    std::vector<int> ids;
+    std::vector<std::pair<int, int>> accessorIds;   // (accessor, Draco id)
+    for (const std::string& name : attrs.Keys()) {
+        auto it = p.attributes.find(name);
+        if (it == p.attributes.end() || !attrs.Get(name).IsNumber()) continue;
+        if (it->second < 0 || static_cast<std::size_t>(it->second) >= m.accessors.size()) continue;   // reported when read
+        ids.push_back(attrs.Get(name).GetNumberAsInt());
+        accessorIds.emplace_back(it->second, ids.back());
+    }
+    std::string error;
+    auto mesh = detail::decodeDracoMesh({bytes, length}, ids, error);
+    if (!mesh) {
+        report(DiagCode::GltfInvalidValue, bvp, error);
+        return false;
+    }
+    for (const auto& [accessor, id] : accessorIds) {
+        const auto& a = m.accessors[static_cast<std::size_t>(accessor)];
+        auto& attr = mesh->attributes.at(id);
+        const int comps = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
+        if (attr.components != comps || mesh->points != a.count) {
+            report(DiagCode::GltfInvalidValue, {"accessors", accessor},
+                   "accessor " + std::to_string(accessor) + " has " + std::to_string(a.count) + " elements of " +
+                       std::to_string(comps) + " components, but its Draco attribute " + std::to_string(id) +
+                       " decodes to " + std::to_string(mesh->points) + " of " + std::to_string(attr.components));
+            return false;
+        }
+        m_decoded[accessor] = Decoded{comps, std::move(attr.values), {}, false};
+    }
+    if (p.indices >= 0 && static_cast<std::size_t>(p.indices) < m.accessors.size()) {
+        const auto& a = m.accessors[static_cast<std::size_t>(p.indices)];
+        if (a.count != mesh->indices.size()) {
+            report(DiagCode::GltfInvalidValue, {"accessors", p.indices},
+                   "index accessor " + std::to_string(p.indices) + " has " + std::to_string(a.count) +
+                       " elements, but the Draco mesh decodes to " + std::to_string(mesh->indices.size()) + " indices");
+            return false;
+        }
+        m_decoded[p.indices] = Decoded{1, {}, std::move(mesh->indices), true};
+    }
+    return true;
+}
+
 template <class T>
 bool GltfImporter::readAccessor(int index, const Path& where, std::vector<T>& out, int& comps) {
+    if (auto d = m_decoded.find(index); d != m_decoded.end()) {
+        comps = d->second.comps;
+        if (d->second.isIndex) {
+            out.assign(d->second.indices.begin(), d->second.indices.end());
+            return true;
+        }
+        if constexpr (std::is_integral_v<T>) {
+            report(DiagCode::GltfInvalidValue, {"accessors", index},
+                   "accessor " + std::to_string(index) + " holds indices but its components are floats");
+            return false;
+        } else {
+            out.assign(d->second.floats.begin(), d->second.floats.end());
+            return finiteValues(index, out, comps);
+        }
+    }
     View v;
     if (!accessorView(index, where, v)) return false;
     comps = v.comps;
@@ -625,27 +745,13 @@ bool GltfImporter::readAccessor(int index, const Path& where, std::vector<T>& ou
         }
     }
     const auto& a = m.accessors[static_cast<std::size_t>(index)];
-    if (!a.sparse.isSparse) return true;
+    if (!a.sparse.isSparse) {
+        if constexpr (std::is_floating_point_v<T>) return finiteValues(index, out, v.comps);
+        return true;
+    }
     // Sparse substitution (glTF 2.0 §3.6.2.3): `count` indices and as many tightly packed
     // values replace elements of the (possibly all-zero) base.
     Path sp{"accessors", index, "sparse"};
-    auto viewBytes = [&](int bvIndex, std::size_t offset, std::size_t need, const char* what) -> const unsigned char* {
-        if (bvIndex < 0 || static_cast<std::size_t>(bvIndex) >= m.bufferViews.size()) {
-            report(DiagCode::GltfBadReference, sp, std::string("sparse ") + what + " bufferView does not exist");
-            return nullptr;
-        }
-        const auto& bv = m.bufferViews[static_cast<std::size_t>(bvIndex)];
-        const auto viewEnd = checkedAdd(bv.byteOffset, bv.byteLength);
-        const auto readEnd = checkedAdd(offset, need);
-        if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size() || !viewEnd ||
-            *viewEnd > m.buffers[static_cast<std::size_t>(bv.buffer)].data.size() || !readEnd ||
-            *readEnd > bv.byteLength) {
-            report(DiagCode::GltfAccessorBounds, sp, std::string("sparse ") + what + " of accessor " +
-                                                         std::to_string(index) + " read outside their buffer");
-            return nullptr;
-        }
-        return m.buffers[static_cast<std::size_t>(bv.buffer)].data.data() + bv.byteOffset + offset;
-    };
     std::size_t n = a.sparse.count > 0 ? static_cast<std::size_t>(a.sparse.count) : 0;
     int isize = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.sparse.indices.componentType));
     if (isize <= 0 || a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
@@ -662,8 +768,9 @@ bool GltfImporter::readAccessor(int index, const Path& where, std::vector<T>& ou
                                                      " have a negative offset or an overflowing size");
         return false;
     }
-    const unsigned char* ib = viewBytes(a.sparse.indices.bufferView, *indexOffset, *indexBytes, "indices");
-    const unsigned char* vb = viewBytes(a.sparse.values.bufferView, *valueOffset, *valueBytes, "values");
+    const std::string of = " of accessor " + std::to_string(index);
+    const unsigned char* ib = viewBytes(a.sparse.indices.bufferView, *indexOffset, *indexBytes, sp, "sparse indices" + of);
+    const unsigned char* vb = viewBytes(a.sparse.values.bufferView, *valueOffset, *valueBytes, sp, "sparse values" + of);
     if (!ib || !vb) return false;
     for (std::size_t k = 0; k < n; ++k) {
         auto target = static_cast<std::size_t>(normalizedComponent(ib + k * static_cast<std::size_t>(isize),
@@ -680,11 +787,34 @@ bool GltfImporter::readAccessor(int index, const Path& where, std::vector<T>& ou
             out[target * static_cast<std::size_t>(v.comps) + static_cast<std::size_t>(c)] = static_cast<T>(d);
         }
     }
+    if constexpr (std::is_floating_point_v<T>) return finiteValues(index, out, v.comps);
     return true;
 }
 
+bool GltfImporter::finiteValues(int index, std::span<const float> values, int comps) {
+    const auto bad = std::find_if(values.begin(), values.end(), [](float f) { return !std::isfinite(f); });
+    if (bad == values.end()) return true;
+    const auto at = static_cast<std::size_t>(bad - values.begin());
+    const auto per = static_cast<std::size_t>(std::max(comps, 1));
+    const auto count = static_cast<std::size_t>(
+        std::count_if(values.begin(), values.end(), [](float f) { return !std::isfinite(f); }));
+    report(DiagCode::GltfNonFinite, {"accessors", index},
+           "accessor " + std::to_string(index) + " holds " + std::to_string(count) + " non-finite value" +
+               (count == 1 ? "" : "s") + " (first: " + (std::isnan(*bad) ? "NaN" : *bad > 0 ? "+infinity" : "-infinity") +
+               " at element " + std::to_string(at / per) + ", component " + std::to_string(at % per) +
+               "); glTF forbids NaN and infinity, and RIB cannot carry them");
+    return false;
+}
+
 bool GltfImporter::readFloats(int index, const Path& where, Floats& out, int& comps) {
+    // (Decoded Draco data is copied by readAccessor: m_decoded lives only while its
+    // primitive is extracted, and the geometry outlives that.)
     View v;
+    if (m_decoded.count(index)) {
+        bool ok = readAccessor(index, where, out.own(), comps);
+        out.sync();
+        return ok;
+    }
     if (!accessorView(index, where, v)) return false;
     const auto& a = m.accessors[static_cast<std::size_t>(index)];
     std::size_t n = v.count * static_cast<std::size_t>(v.comps);
@@ -696,7 +826,7 @@ bool GltfImporter::readFloats(int index, const Path& where, Floats& out, int& co
         reinterpret_cast<std::uintptr_t>(v.base) % alignof(float) == 0) {
         comps = v.comps;
         out.view({reinterpret_cast<const float*>(v.base), n});
-        return true;
+        return finiteValues(index, out.span(), v.comps);
     }
     bool ok = readAccessor(index, where, out.own(), comps);
     out.sync();
@@ -737,12 +867,11 @@ bool GltfImporter::extract(int mesh, int prim, const std::vector<double>& weight
         auto it = p.attributes.find(name);
         return it == p.attributes.end() ? -1 : it->second;
     };
-    if (p.extensions.count("KHR_draco_mesh_compression")) {
-        report(DiagCode::GltfRequiredExtension, pp,
-               "primitive " + std::to_string(prim) + " of mesh " + std::to_string(mesh) +
-                   " is compressed with KHR_draco_mesh_compression, which this build cannot decode");
-        return false;
-    }
+    struct ForgetDecoded {
+        std::map<int, Decoded>& decoded;
+        ~ForgetDecoded() { decoded.clear(); }
+    } forget{m_decoded};
+    if (p.extensions.count("KHR_draco_mesh_compression") && !decodeDraco(p, pp)) return false;
     int pos = attr("POSITION");
     if (pos < 0) {
         report(DiagCode::GltfInvalidValue, pp, "primitive " + std::to_string(prim) + " of mesh " +
@@ -1341,6 +1470,47 @@ std::vector<std::string> splitLines(const std::string& s) {
 
 }  // namespace
 
+// tinygltf 2.7 refuses an index accessor without a bufferView ("invalid bufferView"), which
+// is what KHR_draco_mesh_compression writes: the extension supplies the data. So the loader
+// is given a copy in which the "indices" key of each Draco primitive is renamed to a key of
+// the same length that glTF does not define (every offset, and a .glb's chunk lengths, stay
+// as they are); the indices are restored in the loaded model.
+struct HiddenIndices {
+    std::size_t mesh, primitive;
+    int accessor;
+};
+constexpr std::string_view kIndicesKey = "\"indices\"";
+constexpr std::string_view kHiddenIndicesKey = "\"_draco_\"";
+static_assert(kIndicesKey.size() == kHiddenIndicesKey.size());
+
+std::vector<HiddenIndices> hideDracoIndices(const JsonLocator& loc, std::string_view json, std::uint64_t jsonBase,
+                                            std::string& patched) {
+    std::vector<HiddenIndices> hidden;
+    const std::size_t meshes = loc.arraySize({"meshes"});
+    for (std::size_t mi = 0; mi < meshes; ++mi) {
+        const std::size_t prims = loc.arraySize({"meshes", mi, "primitives"});
+        for (std::size_t pi = 0; pi < prims; ++pi) {
+            if (!loc.valueAt({"meshes", mi, "primitives", pi, "extensions", "KHR_draco_mesh_compression"})) continue;
+            const auto value = loc.valueAt({"meshes", mi, "primitives", pi, "indices"});
+            if (!value) continue;
+            // Back from the value over ':' and blanks to the key's closing quote.
+            std::size_t k = value->first;
+            while (k > 0 && (json[k - 1] == ' ' || json[k - 1] == '\t' || json[k - 1] == '\n' || json[k - 1] == '\r' ||
+                             json[k - 1] == ':'))
+                --k;
+            int accessor = -1;
+            const std::string_view number = json.substr(value->first, value->second - value->first);
+            auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), accessor);
+            if (k < kIndicesKey.size() || json.substr(k - kIndicesKey.size(), kIndicesKey.size()) != kIndicesKey ||
+                ec != std::errc() || end != number.data() + number.size())
+                continue;   // an escaped key or a non-integer: left to the loader to judge
+            patched.replace(jsonBase + k - kIndicesKey.size(), kHiddenIndicesKey.size(), kHiddenIndicesKey);
+            hidden.push_back({mi, pi, accessor});
+        }
+    }
+    return hidden;
+}
+
 bool importGltf(const std::filesystem::path& path, RequestHandler& out, SourceManager& sources,
                 DiagnosticEngine& diags, const GltfOptions& options) {
     OpenError oerr;
@@ -1416,8 +1586,9 @@ bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandle
         }
     }
     JsonLocator loc(*id, json, base, glb);
-    // Required extensions are checked before tinygltf loads the file: a Draco-compressed
-    // asset fails inside tinygltf with an accessor error that would hide the real cause.
+    // Required extensions are checked before tinygltf loads the file: an asset compressed
+    // with an unsupported extension fails inside tinygltf with an accessor error that would
+    // hide the real cause.
     // (Only when the key is in the text at all: the scan skips over every other member.)
     if (json.find("extensionsRequired") != std::string_view::npos) {
         auto required = loc.stringArray({"extensionsRequired"});
@@ -1425,12 +1596,8 @@ bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandle
         for (std::size_t i = 0; i < required.size(); ++i) {
             std::string ext(required[i]);
             if (honoured(ext)) continue;
-            std::string why = ext == "KHR_draco_mesh_compression"
-                                  ? " (Debian's tinygltf 2.7 is built without the Draco decoder, so "
-                                    "compressed primitives cannot be read)"
-                                  : "";
             diags.report(DiagCode::GltfRequiredExtension, loc.locate({"extensionsRequired", i}),
-                         "glTF extension '" + ext + "' is required but not supported" + why);
+                         "glTF extension '" + ext + "' is required but not supported");
             refused = true;
         }
         if (refused) return false;
@@ -1453,6 +1620,16 @@ bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandle
     }
     loader.SetFsCallbacks({&fileExists, &tinygltf::ExpandFilePath, &readWholeFileSkippingImages,
                            &tinygltf::WriteWholeFile, &images});
+    std::string withHiddenIndices;
+    std::vector<HiddenIndices> hidden;
+    if (json.find("KHR_draco_mesh_compression") != std::string_view::npos) {
+        withHiddenIndices.assign(data);
+        hidden = hideDracoIndices(loc, json, glb ? base : 0, withHiddenIndices);
+        if (!hidden.empty()) {
+            data = withHiddenIndices;
+            json = data.substr(glb ? base : 0, json.size());   // same offsets, patched bytes
+        }
+    }
     // Animations are not converted (one warning, counted here): tinygltf is given the JSON
     // with an empty "animations" array, so it neither parses nor keeps them (a third of
     // Fox's JSON). A .glb keeps its JSON as it is (rewriting it would copy the binary chunk).
@@ -1489,6 +1666,10 @@ bool importGltf(FileId file, const std::filesystem::path& baseDir, RequestHandle
         diags.report(std::move(d));
         return false;
     }
+    std::string().swap(withHiddenIndices);
+    for (const HiddenIndices& h : hidden)
+        if (h.mesh < model.meshes.size() && h.primitive < model.meshes[h.mesh].primitives.size())
+            model.meshes[h.mesh].primitives[h.primitive].indices = h.accessor;
     GltfImporter imp(model, out, diags, loc, options, baseDir, std::max(animations, model.animations.size()));
     return imp.run();
 }

@@ -238,6 +238,16 @@ std::optional<std::pair<std::size_t, std::size_t>> JsonLocator::topLevelValue(st
     return std::make_pair(p, skipValue(m_json, p));
 }
 
+std::optional<std::pair<std::size_t, std::size_t>> JsonLocator::valueAt(const std::vector<JsonStep>& path) const {
+    if (m_json.empty()) return std::nullopt;
+    std::size_t p = skipWs(m_json, 0);
+    for (std::size_t d = 0; d < path.size(); ++d) {
+        p = stepFrom(p, d, path[d]);
+        if (p == std::string_view::npos) return std::nullopt;
+    }
+    return std::make_pair(p, skipValue(m_json, p));
+}
+
 std::size_t JsonLocator::arraySize(const std::vector<JsonStep>& path) const {
     if (m_json.empty()) return 0;
     std::size_t p = skipWs(m_json, 0);

@@ -48,6 +48,9 @@ public:
     /// The top-level member `key`'s value as [begin, end) offsets in the JSON text, or
     /// nullopt.
     std::optional<std::pair<std::size_t, std::size_t>> topLevelValue(std::string_view key) const;
+    /// The value at `path` as [begin, end) offsets in the JSON text, or nullopt when a step
+    /// of the path does not exist (unlike locate, which falls back to the enclosing value).
+    std::optional<std::pair<std::size_t, std::size_t>> valueAt(const std::vector<JsonStep>& path) const;
 
 private:
     SourceRange rangeOf(std::size_t begin, std::size_t end) const;

@@ -109,13 +109,23 @@ bool parseFloat(std::string_view s, float& v) {
     // from_chars has no leading-dot or "-.5" trouble, but rejects "+"; handled above.
     auto r = std::from_chars(s.data(), s.data() + s.size(), v);
     if (r.ec == std::errc::result_out_of_range) {
+        // Too small for a float rounds to zero or a subnormal; too large for one (1e39) is
+        // an error like `inf`: RtFloat is 32-bit, and 1e39 is how RIB spells infinity.
         double d = 0;
         auto r2 = std::from_chars(s.data(), s.data() + s.size(), d);
-        if (r2.ptr != s.data() + s.size()) return false;
+        if (r2.ptr != s.data() + s.size() || !(std::abs(d) <= std::numeric_limits<float>::max())) return false;
         v = static_cast<float>(d);
         return true;
     }
     return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
+}
+
+// A finite number too large for a float (so not an OBJ value: RIB's floats are 32-bit).
+bool beyondFloat(std::string_view s) {
+    if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+    double d = 0;
+    auto r = std::from_chars(s.data(), s.data() + s.size(), d);
+    return r.ec == std::errc() && std::isfinite(d) && std::abs(d) > std::numeric_limits<float>::max();
 }
 
 bool parseInt(std::string_view s, long long& v) {
@@ -392,7 +402,8 @@ void ObjImporter::parseObj(std::string_view text, FileId file) {
                 if (!parseFloat(t[i + 1].text, out[i])) {
                     std::size_t used = numericPrefix(t[i + 1].text, out[i]);
                     if (used == 0) {
-                        bad(t[i + 1], "'" + std::string(t[i + 1].text) + "' is not a finite number");
+                        bad(t[i + 1], "'" + std::string(t[i + 1].text) + "' is not a finite number" +
+                                          (beyondFloat(t[i + 1].text) ? " in the range of a 32-bit float" : ""));
                         return 0;
                     }
                     report(DiagCode::ObjNumberSuffix, file, ln, lb, t[i + 1],
