@@ -12,7 +12,7 @@ using D = DiagCode;
 
 constexpr std::string_view kGroups[] = {"nesting", "context", "arguments", "declarations",
                                         "counts", "values", "handles", "references",
-                                        "profile", "suppressions", "syntax", "input"};
+                                        "profile", "quirks", "suppressions", "syntax", "input"};
 
 constexpr RuleDoc kDocs[] = {
     // ---- input and syntax (reported by the source layer and the parser) ----
@@ -181,6 +181,16 @@ constexpr RuleDoc kDocs[] = {
      "RenderMan 22 and later ignore these requests; the scene renders without its shading.",
      "Surface \"plastic\"", "Bxdf \"PxrSurface\" \"mat1\""},
 
+    // ---- tolerated exporter quirks (issue 13) ----
+    {D::SubdivTagSpareValues, "quirks", "A SubdivisionMesh \"hole\" tag with its face indices and 1 float, or an \"interpolateboundary\" tag with at most 1 int and 1 float: the shape a Maya exporter writes. The float is not part of either tag.",
+     "Renderers read what the tag uses and skip the spare value, so the scene renders as meant; the float still costs a reader that follows RISpec to the letter its tag alignment. Ignore the rule (`--ignore subdiv-tag-spare-values`) for files from that exporter.",
+     "SubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] [\"interpolateboundary\"] [1 1] [1] [0] \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]",
+     "SubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] [\"interpolateboundary\"] [1 0] [1] [] \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]"},
+    {D::LightInObject, "quirks", "A RIS `Light` inside an Object block (default profile; `--profile prman` accepts it, `--profile rispec` reports invalid-in-object).",
+     "RenderMan 24 and later retain lights in Object blocks and instance them with every ObjectInstance (Houdini's exporter relies on it); older renderers and other implementations drop or reject them.",
+     "WorldBegin\nObjectBegin 1\n  Light \"PxrSphereLight\" \"lamp\"\nObjectEnd\nWorldEnd",
+     "WorldBegin\nLight \"PxrSphereLight\" \"lamp\"\nObjectBegin 1\n  Sphere 1 -1 1 360\nObjectEnd\nWorldEnd"},
+
     // ---- suppressions ----
     {D::UnusedSuppression, "suppressions", "A `# ribcheck: disable=rule` comment did not suppress anything on the next request (or a `disable-file=` anywhere in the file).",
      "Stale suppressions hide the next real problem of that kind; remove them once the cause is fixed.",
@@ -245,6 +255,17 @@ std::string rulesMarkdown() {
     os << "Each rule has a stable id (used in `--select`, `--ignore`, `.ribcheck.toml` and\n"
           "`# ribcheck: disable=` comments), a default severity and the RenderMan error category\n"
           "(RIE_*) it corresponds to. `ribcheck --explain RULE` prints the same text.\n\n";
+    os << "## Severity policy\n\n"
+          "- **error**: a conforming renderer rejects the request, or renders something other than\n"
+          "  what was written (shifted values, lost geometry, a different nesting).\n"
+          "- **warning**: legal, but non-portable, suspicious or wasteful; the image is what was\n"
+          "  written on at least the renderers of the profile.\n"
+          "- **tolerated exporter quirks** (group `quirks`): a shape real exporters write that\n"
+          "  renderers accept although the letter of the specification does not; warnings with a\n"
+          "  rule id of their own, so a pipeline can `--select` or `--ignore` exactly them.\n"
+          "- The profile decides what is legal: `default` accepts RISpec 3.2 and current Pixar\n"
+          "  RenderMan vocabulary (docs/renderman-vocabulary.md), `prman` also reports what\n"
+          "  RenderMan 22+ dropped, `rispec` keeps to RISpec 3.2 alone.\n\n";
     os << "| id | code | severity | category | group | summary |\n|---|---|---|---|---|---|\n";
     for (const RuleDoc& d : ruleDocs()) {
         const DiagInfo& info = diagInfo(d.code);

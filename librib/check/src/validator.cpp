@@ -224,9 +224,18 @@ void Validator::Impl::checkContext(const Call& c, const RequestInfo& info) {
                    openedHere(*motion));
         break;
     case Context::AnyNoObject:
-        if (object)
-            report(DiagCode::InvalidInObject, where, name + " cannot be retained in an Object block",
-                   openedHere(*object));
+        if (!object) break;
+        // RenderMan 24 retains RIS lights in Object blocks and instances them
+        // (docs/renderman-vocabulary.md); RISpec light sources cannot be retained anywhere.
+        if (c.id == RequestId::Light && options.profile != Profile::RiSpec) {
+            if (options.profile == Profile::Default)
+                report(DiagCode::LightInObject, where,
+                       "Light inside an Object block is instanced by RenderMan 24 and later only",
+                       openedHere(*object));
+            break;
+        }
+        report(DiagCode::InvalidInObject, where, name + " cannot be retained in an Object block",
+               openedHere(*object));
         break;
     case Context::Geo:
     case Context::GeoNoMotion: {

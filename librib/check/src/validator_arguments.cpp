@@ -20,6 +20,8 @@ constexpr std::string_view kShadingInterpolation[] = {"constant", "smooth"};
 constexpr std::string_view kSolidOps[] = {"primitive", "union", "intersection", "difference"};
 constexpr std::string_view kTextureWraps[] = {"periodic", "clamp", "black"};
 constexpr std::string_view kErrorHandlers[] = {"ignore", "print", "abort"};
+// prman adds RiErrorPrintOnce and RiErrorCondAbort (docs/renderman-vocabulary.md).
+constexpr std::string_view kPrmanErrorHandlers[] = {"ignore", "print", "abort", "printonce", "condabort"};
 constexpr std::string_view kBases[] = {"bezier", "b-spline", "catmull-rom", "hermite", "power", "linear"};
 constexpr std::string_view kFilters[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc", "mitchell",
                             "bessel", "disk", "blackman-harris", "separable-catmull-rom",
@@ -226,7 +228,10 @@ void Validator::Impl::checkArguments(const Call& c) {
                   "DetailRange values must not decrease");
         break;
     case RequestId::SolidBegin: enumArg(c, 0, kSolidOps, true, "solid operation"); break;
-    case RequestId::ErrorHandler: enumArg(c, 0, kErrorHandlers, true, "error handler"); break;
+    case RequestId::ErrorHandler:
+        enumArg(c, 0, options.profile == Profile::RiSpec ? Names(kErrorHandlers) : Names(kPrmanErrorHandlers), true,
+                "error handler");
+        break;
     case RequestId::MotionBegin:
         if (!c.args.empty()) {
             const Value& t = c.args[0];

@@ -579,7 +579,15 @@ void Validator::Impl::subdivTags(const Call& c, std::size_t perTag) {
             continue;
         }
         std::string problem;
-        if (tag == "hole" && (ni < 1 || nf != 0)) problem = "needs face indices and no floats";
+        // A Maya exporter writes "hole" with its face indices and 1 float, and
+        // "interpolateboundary" with 1 int and 1 float; renderers read what the tag uses and
+        // skip the spare float, so that shape is a quirk warning, not an error.
+        const bool spareFloat = nf == 1 && ((tag == "hole" && ni >= 1) || (tag == "interpolateboundary" && ni <= 1));
+        if (spareFloat)
+            report(DiagCode::SubdivTagSpareValues, at(c.args[4], c),
+                   "tag " + q(tag) + " (tag " + std::to_string(t) + ") has " + std::to_string(ni) +
+                       " ints and 1 float; the float is not used (an exporter quirk renderers ignore)");
+        else if (tag == "hole" && (ni < 1 || nf != 0)) problem = "needs face indices and no floats";
         else if (tag == "crease" && (ni < 2 || nf < 1)) problem = "needs at least 2 vertex indices and a sharpness";
         else if (tag == "corner" && (ni < 1 || nf < 1)) problem = "needs vertex indices and a sharpness";
         else if (tag == "interpolateboundary" && (ni > 1 || nf != 0)) problem = "takes at most one integer";

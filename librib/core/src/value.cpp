@@ -49,6 +49,13 @@ std::string_view toString(BaseType t) {
         case BaseType::Bool: return "bool";
         case BaseType::Double: return "double";
         case BaseType::Struct: return "struct";
+        case BaseType::Bxdf: return "bxdf";
+        case BaseType::Pattern: return "pattern";
+        case BaseType::LightFilter: return "lightfilter";
+        case BaseType::SampleFilter: return "samplefilter";
+        case BaseType::DisplayFilter: return "displayfilter";
+        case BaseType::Integrator: return "integrator";
+        case BaseType::Projection: return "projection";
     }
     return "?";
 }
@@ -154,6 +161,14 @@ std::optional<BaseType> typeKeyword(std::string_view w) {
     if (w == "bool") return BaseType::Bool;
     if (w == "double") return BaseType::Double;
     if (w == "struct") return BaseType::Struct;
+    // RIS node types (docs/renderman-vocabulary.md).
+    if (w == "bxdf") return BaseType::Bxdf;
+    if (w == "pattern") return BaseType::Pattern;
+    if (w == "lightfilter") return BaseType::LightFilter;
+    if (w == "samplefilter") return BaseType::SampleFilter;
+    if (w == "displayfilter") return BaseType::DisplayFilter;
+    if (w == "integrator") return BaseType::Integrator;
+    if (w == "projection") return BaseType::Projection;
     return std::nullopt;
 }
 
@@ -184,6 +199,11 @@ std::size_t parseSpecWords(const std::vector<std::string_view>& words, std::size
     auto bt = typeKeyword(words[i]);
     if (!bt) {
         if (why) *why = "unknown type '" + std::string(words[i]) + "'";
+        return 0;
+    }
+    if (isNodeType(*bt) && !spec.reference) {
+        // A node is named by its handle: prman's connection syntax is the only form.
+        if (why) *why = "'" + std::string(words[i]) + "' is a RIS node type; write 'reference " + std::string(words[i]) + "'";
         return 0;
     }
     spec.type = *bt;

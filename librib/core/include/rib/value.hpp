@@ -102,7 +102,12 @@ enum class BaseType : std::uint8_t {
     Float, Integer, String, Point, Vector, Normal, Color, HPoint, Matrix, MPoint, Bool,
     Double,    ///< Pixie/prman; stored as float in RIB
     Struct,    ///< prman `struct` (values are strings)
+    // RIS node types (prman 19+): only as `reference <type>` (values are node handles),
+    // e.g. `"reference samplefilter[7] world"`, `"reference bxdf"`.
+    Bxdf, Pattern, LightFilter, SampleFilter, DisplayFilter, Integrator, Projection,
 };
+/// True for the RIS node types, which exist only as references.
+constexpr bool isNodeType(BaseType t) { return t >= BaseType::Bxdf; }
 std::string_view toString(BaseType);
 
 /// A parsed declaration: `[class] type ['[' n ']']`, optionally `reference` (RIS pattern
