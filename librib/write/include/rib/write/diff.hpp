@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// A small line diff (Myers O(ND)) printing unified diffs, for ribfmt --diff.
+// A line diff printing unified diffs, for ribfmt --diff (alignment: rib/align.hpp).
 #pragma once
 
 #include <cstddef>
