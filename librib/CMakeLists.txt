@@ -13,6 +13,7 @@ add_subdirectory(reader)   # librib::reader ASCII/binary lexer, parser, lossless
 add_subdirectory(model)    # librib::model  graphics state, matrix and vector type, transform validity
 add_subdirectory(check)    # librib::check  the validator (ribcheck's rules)
 add_subdirectory(write)    # librib::write  ASCII/binary encoders, formatter
+add_subdirectory(diff)     # librib::diff   ribdiff: normalised request streams compared
 if(LIBRIB_BUILD_IMPORT OR LIBRIB_BUILD_RENDER)
   add_subdirectory(geom)   # librib::geom   polygon triangulation (CGAL lives here only)
 endif()
@@ -38,9 +39,12 @@ if(TARGET rib_import)
   string(APPEND LIBRIB_CONFIG_DEPENDENCIES
     "find_dependency(TinyGLTF)\nfind_dependency(OpenMesh CONFIG)\n")
 endif()
+if(TARGET rib_render OR TARGET rib_diff)
+  string(APPEND LIBRIB_CONFIG_DEPENDENCIES "find_dependency(Threads)\n")
+endif()
 if(TARGET rib_render)
   string(APPEND LIBRIB_CONFIG_DEPENDENCIES
-    "find_dependency(Threads)\nfind_dependency(PNG)\nfind_dependency(TIFF)\nfind_dependency(OpenEXR CONFIG)\n")
+    "find_dependency(PNG)\nfind_dependency(TIFF)\nfind_dependency(OpenEXR CONFIG)\n")
 endif()
 configure_package_config_file(cmake/librib-config.cmake.in
   ${PROJECT_BINARY_DIR}/libribConfig.cmake INSTALL_DESTINATION ${LIBRIB_CMAKE_DIR})
