@@ -17,6 +17,7 @@ case $tool in
     ribconv-binary) set -- "$exe" --binary -o "$work/out.rib" "$input" ;;
     ribconv-ascii)  set -- "$exe" --ascii --inline-archives -o "$work/out.rib" "$input" ;;
     ribrender)      set -- "$exe" -q --threads 1 --samples 1 --crop 0 0.05 0 0.05 -o "$work/out.png" "$input" ;;
+    ribdiff)        set -- "$exe" --follow-archives "$(dirname "$0")/../../corpus/examples/scene.rib" "$input" ;;
     gltf2rib|obj2rib) set -- "$exe" -o "$work/out.rib" "$input" ;;
     *) echo "run.sh: unknown tool $tool"; exit 1 ;;
 esac

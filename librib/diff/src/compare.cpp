@@ -14,6 +14,8 @@
 #include <cstring>
 #include <deque>
 #include <memory>
+#include <string>
+#include <unordered_map>
 
 #include "normal.hpp"
 #include "rib/align.hpp"
@@ -26,6 +28,14 @@ namespace rib::diff {
 using namespace detail;
 
 namespace {
+
+/// A structure comment for display, at most about 200 bytes of it.
+std::string commentText(std::string_view text) {
+    if (text.size() <= 200) return displayText(text);
+    std::size_t cut = 200;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    return displayText(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " bytes)";
+}
 
 struct Side {
     Side(Input& input, const Options& options) : stream(input, options) {}
@@ -112,6 +122,10 @@ private:
         s.bufBytes += e.key.size();
         s.buf.push_back(std::move(e));
     }
+    /// How far a run may slide to become a whole block (the work is this times its length).
+    static constexpr std::size_t kMaxSlide = 64;
+    /// Matches in a row that are taken as a sure alignment at a window's edge.
+    static constexpr std::size_t kSureRun = 16;
     /// The last kContext requests both inputs agreed on.
     static constexpr std::size_t kContext = 16;
     static void keep(Side& s, Event&& e) {
@@ -206,17 +220,28 @@ void Comparer::alignWindow() {
                                "); such windows are reported as replaced, not aligned");
         }
     }
-    // Commit through the last match unless both inputs are fully buffered: what follows it
-    // may align with requests not read yet. A window without a match is committed whole.
+    // Unless both inputs are fully buffered, the end of the script is unsure: a few requests
+    // may match across the window's edge only because what would match them is not read yet.
+    // So commit through the last run of kSureRun matches after the first change (or else the
+    // last run of any length); what follows waits for the next window. A window without a
+    // match after its first change is committed whole.
     std::size_t commit = ops.size();
     if (!(m_a.eof && m_b.eof) && minimal) {
-        std::size_t lastEqual = ops.size();
-        for (std::size_t k = ops.size(); k-- > 0;)
-            if (ops[k] == EditOp::Equal) {
-                lastEqual = k;
-                break;
+        std::size_t k = 0;
+        while (k < ops.size() && ops[k] == EditOp::Equal) ++k;
+        std::size_t sure = ops.size(), any = ops.size();
+        while (k < ops.size()) {
+            if (ops[k] != EditOp::Equal) {
+                ++k;
+                continue;
             }
-        if (lastEqual != ops.size()) commit = lastEqual + 1;
+            std::size_t end = k;
+            while (end < ops.size() && ops[end] == EditOp::Equal) ++end;
+            any = end;
+            if (end - k >= kSureRun) sure = end;
+            k = end;
+        }
+        commit = sure != ops.size() ? sure : any;
     }
     ops.resize(commit);
     std::size_t na = 0, nb = 0;
@@ -263,10 +288,10 @@ void Comparer::slideToBlocks(std::vector<EditOp>& ops, std::size_t aFirst, std::
         if (!balanced(buf, start, length)) {
             // Equal neighbours the run may slide over: up (before it) and down (after it).
             std::size_t up = 0, down = 0;
-            while (up < k && ops[k - 1 - up] == EditOp::Equal && start > up &&
+            while (up < kMaxSlide && up < k && ops[k - 1 - up] == EditOp::Equal && start > up &&
                    equal(buf[start - 1 - up], buf[start + length - 1 - up]))
                 ++up;
-            while (end + down < ops.size() && ops[end + down] == EditOp::Equal &&
+            while (down < kMaxSlide && end + down < ops.size() && ops[end + down] == EditOp::Equal &&
                    start + length + down < buf.size() && equal(buf[start + down], buf[start + length + down]))
                 ++down;
             for (std::size_t shift = 0; shift <= up + down; ++shift) {
@@ -364,45 +389,59 @@ void Comparer::reportScript(std::size_t aFirst, std::size_t bFirst, const std::v
         bu[y].partner = static_cast<long>(x);
         au[x].moved = bu[y].moved = moved;
     };
-    auto beginId = [&](const Unit& u, const std::vector<Event>& buf) { return buf[u.first].id; };
+    // Candidates are looked up by key, in order, so pairing stays linear in the units.
+    using Queues = std::unordered_map<std::string, std::deque<std::size_t>>;
+    auto kindKey = [](const Event& e, bool block) {
+        return std::string(1, block ? 'b' : e.comment ? 'c' : 'r') + std::to_string(static_cast<unsigned>(e.id));
+    };
     // Blocks by identifier, anywhere in the window.
+    Queues byName;
+    for (std::size_t y = 0; y < bu.size(); ++y)
+        if (bu[y].block && !bu[y].identifier.empty())
+            byName[kindKey(m_b.buf[bu[y].first], true) + bu[y].identifier].push_back(y);
     for (std::size_t x = 0; x < au.size(); ++x) {
         if (!au[x].block || au[x].identifier.empty()) continue;
-        for (std::size_t y = 0; y < bu.size(); ++y)
-            if (bu[y].partner < 0 && bu[y].block && bu[y].identifier == au[x].identifier &&
-                beginId(bu[y], m_b.buf) == beginId(au[x], m_a.buf)) {
-                pair(x, y, au[x].hunk != bu[y].hunk);
-                break;
-            }
+        auto it = byName.find(kindKey(m_a.buf[au[x].first], true) + au[x].identifier);
+        if (it == byName.end() || it->second.empty()) continue;
+        const std::size_t y = it->second.front();
+        it->second.pop_front();
+        pair(x, y, au[x].hunk != bu[y].hunk);
     }
     // Blocks with the same content in another hunk: moved.
+    std::unordered_map<std::uint64_t, std::deque<std::size_t>> byContent;
+    for (std::size_t y = 0; y < bu.size(); ++y)
+        if (bu[y].block && bu[y].partner < 0) byContent[bu[y].hash].push_back(y);
     for (std::size_t x = 0; x < au.size(); ++x) {
         if (!au[x].block || au[x].partner >= 0) continue;
-        for (std::size_t y = 0; y < bu.size(); ++y)
-            if (bu[y].partner < 0 && bu[y].block && unitsEqual(au[x], bu[y])) {
-                pair(x, y, true);
+        auto it = byContent.find(au[x].hash);
+        if (it == byContent.end()) continue;
+        auto& q = it->second;
+        while (!q.empty() && bu[q.front()].partner >= 0) q.pop_front();
+        // Equal hashes are checked; a collision (or a tolerance's float-blind hash) is skipped.
+        for (auto y = q.begin(); y != q.end(); ++y)
+            if (bu[*y].partner < 0 && unitsEqual(au[x], bu[*y])) {
+                pair(x, *y, true);
+                q.erase(y);
                 break;
             }
     }
-    // In each hunk: blocks of one kind in order, then requests of one kind in order.
+    // In each hunk: blocks of one kind in order, then requests of one kind in order. Blocks
+    // that both have identifiers were matched by name above: another name is another block.
     for (const Hunk& h : hunks) {
-        for (bool blocks : {true, false}) {
-            std::size_t from = 0;
-            for (std::size_t x : h.aUnits) {
-                if (au[x].partner >= 0 || au[x].block != blocks) continue;
-                const Event& ex = m_a.buf[au[x].first];
-                for (std::size_t n = from; n < h.bUnits.size(); ++n) {
-                    const std::size_t y = h.bUnits[n];
-                    if (bu[y].partner >= 0 || bu[y].block != blocks) continue;
-                    const Event& ey = m_b.buf[bu[y].first];
-                    if (ex.comment != ey.comment || ex.id != ey.id) continue;
-                    // Blocks with identifiers matched by name above; a different name is another block.
-                    if (blocks && !au[x].identifier.empty() && !bu[y].identifier.empty()) continue;
-                    pair(x, y, false);
-                    from = n + 1;
-                    break;
-                }
-            }
+        Queues byKind;
+        for (std::size_t y : h.bUnits)
+            if (bu[y].partner < 0) byKind[kindKey(m_b.buf[bu[y].first], bu[y].block)].push_back(y);
+        for (std::size_t x : h.aUnits) {
+            if (au[x].partner >= 0) continue;
+            auto it = byKind.find(kindKey(m_a.buf[au[x].first], au[x].block));
+            if (it == byKind.end()) continue;
+            auto& q = it->second;
+            while (!q.empty() && (bu[q.front()].partner >= 0 ||
+                                  (au[x].block && !au[x].identifier.empty() && !bu[q.front()].identifier.empty())))
+                q.pop_front();
+            if (q.empty()) continue;
+            pair(x, q.front(), false);
+            q.pop_front();
         }
     }
     // Report hunk by hunk: A's units (removed, changed, moved), then B's unpaired ones.
@@ -461,7 +500,7 @@ void Comparer::requestChange(ChangeKind kind, const Event& e, bool inA, std::siz
     c.path = pathText(e.node.get());
     if (e.comment) {
         c.request = "##";
-        (inA ? c.oldValue : c.newValue) = displayText(e.key);
+        (inA ? c.oldValue : c.newValue) = commentText(e.key);
     } else {
         c.request = std::string(requestName(e.id));
         if (e.role == BlockRole::End && e.node) c.path = pathText(e.node->parent.get());
@@ -534,12 +573,12 @@ void Comparer::compareRequests(const Event& x, const Event& y) {
         Change c = base(ChangeKind::CommentRemoved, &x, &y, 0, 0);
         c.path = pathText(x.node.get());
         c.request = "##";
-        c.oldValue = displayText(x.key);
+        c.oldValue = commentText(x.key);
         emit(std::move(c));
         c = base(ChangeKind::CommentAdded, &x, &y, 0, 0);
         c.path = pathText(y.node.get());
         c.request = "##";
-        c.newValue = displayText(y.key);
+        c.newValue = commentText(y.key);
         emit(std::move(c));
         return;
     }
@@ -553,9 +592,7 @@ void Comparer::compareRequests(const Event& x, const Event& y) {
             valueChange(ChangeKind::ArgumentChanged, x, y, "argument " + std::to_string(i + 1), vx, vy);
     }
     auto paramName = [](std::string_view name) {
-        std::string s = "parameter ";
-        appendDisplayText(s, rib::quoted(name));
-        return s;
+        return "parameter " + shortText(name);
     };
     auto whole = [&](ChangeKind kind, const ParamView& p, bool inA) {
         Change c = base(kind, &x, &y, 0, 0);

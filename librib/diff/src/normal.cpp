@@ -107,13 +107,36 @@ const char* skipValue(const char* p, ValueView& v) {
 
 }  // namespace
 
+std::string shortText(std::string_view s) {
+    constexpr std::size_t kMax = 200;
+    std::string out;
+    if (s.size() <= kMax) {
+        appendDisplayText(out, rib::quoted(s));
+        return out;
+    }
+    // Cut at a character boundary, so the display text stays well-formed.
+    std::size_t cut = kMax;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+    appendDisplayText(out, rib::quoted(s.substr(0, cut)));
+    out.pop_back();
+    out += "...\" (" + std::to_string(s.size()) + " bytes)";
+    return out;
+}
+
 std::string pathText(const PathNode* node) {
     std::vector<const PathNode*> chain;
     for (; node; node = node->parent.get()) chain.push_back(node);
+    // A deep path keeps its outermost and innermost blocks, so one line stays short.
+    constexpr std::size_t kOuter = 3, kInner = 4;
     std::string out;
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const bool cut = chain.size() > kOuter + kInner + 1;
+    for (std::size_t pos = 0; pos < chain.size(); ++pos) {   // 0 = outermost
+        if (cut && pos >= kOuter && pos < chain.size() - kInner) {
+            if (pos == kOuter) out += " / ... (" + std::to_string(chain.size() - kOuter - kInner) + " blocks)";
+            continue;
+        }
         if (!out.empty()) out += " / ";
-        out += (*it)->label;
+        out += chain[chain.size() - 1 - pos]->label;
     }
     return out;
 }
@@ -270,7 +293,7 @@ std::string blockLabel(const Call& call) {
         label += ' ';
         if (v.type == ValueType::Int) label += intText(v.asInt());
         else if (v.type == ValueType::Float) label += floatText(v.asFloat());
-        else appendDisplayText(label, rib::quoted(v.asString()));
+        else label += shortText(v.asString());
     }
     return label;
 }
@@ -301,10 +324,7 @@ std::string spellElement(const ValueView& v, std::size_t index) {
         case 'i': return intText(v.intAt(index));
         case 'f': return floatText(v.floatAt(index));
         case 's': {
-            std::string out;
-            const auto all = v.strings();
-            appendDisplayText(out, rib::quoted(all[index]));
-            return out;
+            return shortText(v.strings()[index]);
         }
         default: return "[]";
     }

@@ -31,6 +31,8 @@ struct PathNode {
     std::string label;   ///< `Frame 3`, `World`, `Attribute "chair"`
 };
 std::string pathText(const PathNode* node);
+/// `s` as a quoted RIB string for display, at most about 200 bytes of it (then its size).
+std::string shortText(std::string_view s);
 
 /// One normalised request or structure comment.
 struct Event {

@@ -32,7 +32,7 @@ public:
             e.label = blockLabel(call);
         } else if (auto name = identifierName(call)) {
             e.identifier = true;
-            appendDisplayText(e.label, rib::quoted(*name));
+            e.label = shortText(*name);
         }
         add(std::move(e));
     }
