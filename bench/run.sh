@@ -73,3 +73,9 @@ fi
 
 echo
 "$bench" "${args[@]}"
+
+# ribdiff against the reader on the same files (issue 17), when it was built.
+if [[ -x "$build/bench/rib_bench_diff" && -f "$tmp/bench.ribb" ]]; then
+  echo
+  "$build/bench/rib_bench_diff" --ascii "$tmp/bench.rib" --binary "$tmp/bench.ribb" --tmp "$tmp" --runs "$runs" --clock "$clock"
+fi

@@ -126,9 +126,14 @@ private:
     static constexpr std::size_t kMaxSlide = 64;
     /// Matches in a row that are taken as a sure alignment at a window's edge.
     static constexpr std::size_t kSureRun = 16;
-    /// The last kContext requests both inputs agreed on.
-    static constexpr std::size_t kContext = 16;
+    /// The last kContext requests both inputs agreed on, if small: a large one (a mesh)
+    /// starts the history afresh, so it holds at most kContext * kContextBytes.
+    static constexpr std::size_t kContext = 16, kContextBytes = 64 * 1024;
     static void keep(Side& s, Event&& e) {
+        if (e.key.size() > kContextBytes) {
+            s.history.clear();
+            return;
+        }
         if (s.history.size() == kContext) s.history.pop_front();
         s.history.push_back(std::move(e));
     }

@@ -143,6 +143,16 @@ std::string pathText(const PathNode* node) {
 
 bool encodeCall(const Call& call, const Options& options, std::string& key) {
     if (call.id == RequestId::Declare || call.id == RequestId::version || ignored(call, options)) return false;
+    // One allocation: the key's size is known before it is written (meshes are megabytes).
+    auto valueBytes = [](const Value& v) {
+        std::size_t n = 5 + 4 * (v.ints.size() + v.floats.size());
+        for (std::string_view str : v.strings) n += 4 + str.size();
+        return n;
+    };
+    std::size_t size = 10;
+    for (const Value& v : call.args) size += valueBytes(v);
+    for (const Param& p : call.params) size += 8 + p.token.size() + 24 + valueBytes(p.value);
+    key.reserve(key.size() + size);
     put<std::uint16_t>(key, static_cast<std::uint16_t>(call.id));
     put<std::uint32_t>(key, static_cast<std::uint32_t>(call.args.size()));
     for (const Value& v : call.args) putValue(key, v, 'e');

@@ -14,7 +14,7 @@ namespace {
 // Chunks of this many events (or bytes of keys), at most kQueuedChunks queued: the reader
 // runs ahead of the comparison by a bounded amount.
 constexpr std::size_t kChunkEvents = 4096;
-constexpr std::size_t kChunkBytes = std::size_t{4} << 20;
+constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
 constexpr std::size_t kQueuedChunks = 4;
 
 class Normaliser final : public RequestHandler {

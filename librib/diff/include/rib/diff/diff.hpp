@@ -62,7 +62,7 @@ struct Options {
     /// Requests of each side held for one alignment once the inputs differ: the memory bound
     /// of a comparison (besides the largest single request); docs/ribdiff.md.
     std::size_t windowRequests = std::size_t{1} << 16;
-    std::size_t windowBytes = std::size_t{64} << 20;
+    std::size_t windowBytes = std::size_t{16} << 20;
 };
 
 /// One input of a comparison. The SourceManager and engine are used only by the thread that
