@@ -91,4 +91,8 @@ TEST_CASE("alignSequences past maxEdits reports the middle as replaced and says 
     bool within = false;
     align("pabcdefq", "pabXdefq", 3, &within);
     CHECK(within);
+    // Only insertions (or only deletions) are minimal however many.
+    bool inserted = false;
+    CHECK(edits(align("ab", "a0123456789b", 3, &inserted)) == 10);
+    CHECK(inserted);
 }

@@ -329,6 +329,21 @@ TEST_CASE("unrelated inputs beyond maxEdits are reported as replaced, in bounded
     CHECK(r.summary.byKind[static_cast<int>(diff::ChangeKind::RequestRemoved)] == 3000);
 }
 
+TEST_CASE("a block of more requests than maxEdits inserted is found through unique anchors", "[diff]") {
+    std::string a, b, inserted = "AttributeBegin\n";
+    for (int i = 0; i < 3000; ++i) inserted += "Sphere " + std::to_string(i + 1) + " -1 1 360\n";
+    inserted += "AttributeEnd\n";
+    for (int i = 0; i < 200; ++i) {
+        const std::string line = "Translate " + std::to_string(i) + " 0 0\n";
+        a += line;
+        b += line;
+        if (i == 100) b += inserted;
+    }
+    const Result r = run(memory("a", a), memory("b", b));
+    CHECK(r.summary.limitedWindows == 0);
+    CHECK(r.lines() == std::vector<std::string>{"a:102:1 b:102:1: (top level): block added: Attribute (3002 requests)"});
+}
+
 TEST_CASE("a change far into a stream realigns and the rest is the same", "[diff]") {
     std::string a, b;
     for (int i = 0; i < 5000; ++i) {

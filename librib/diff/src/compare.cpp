@@ -11,6 +11,7 @@
 // order (their arguments and parameters are compared). What is left was removed or added.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <deque>
 #include <memory>
@@ -145,6 +146,10 @@ private:
         }
     }
     void alignWindow();
+    /// When Myers gives up: anchors on requests that occur once in each window (patience
+    /// diff), their longest increasing chain, then Myers between consecutive anchors. Returns
+    /// whether every gap was aligned within maxEdits.
+    bool alignAnchored(std::vector<EditOp>& ops) const;
     /// Moves each run of only removals (or only additions) along its equal neighbours to where
     /// it is a whole block, if such a place exists (Myers may cut `End Begin ...` instead).
     void slideToBlocks(std::vector<EditOp>& ops, std::size_t aFirst, std::size_t bFirst) const;
@@ -212,9 +217,13 @@ Summary Comparer::run() {
 void Comparer::alignWindow() {
     ++m_summary.alignedWindows;
     std::vector<EditOp> ops;
-    const bool minimal = alignSequences(
+    bool minimal = alignSequences(
         m_a.buf.size(), m_b.buf.size(), [&](std::size_t i, std::size_t j) { return equal(m_a.buf[i], m_b.buf[j]); },
         m_options.maxEdits, ops);
+    if (!minimal) {
+        ops.clear();
+        minimal = alignAnchored(ops);
+    }
     if (!minimal) {
         ++m_summary.limitedWindows;
         if (!std::exchange(m_limitReported, true)) {
@@ -262,6 +271,52 @@ void Comparer::alignWindow() {
     };
     drop(m_a, na);
     drop(m_b, nb);
+}
+
+bool Comparer::alignAnchored(std::vector<EditOp>& ops) const {
+    const std::vector<Event>&a = m_a.buf, &b = m_b.buf;
+    constexpr long kNone = -1, kMany = -2;
+    std::unordered_map<std::uint64_t, std::pair<long, long>> where;   // hash -> index in a, in b
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        auto [it, fresh] = where.try_emplace(a[i].hash, static_cast<long>(i), kNone);
+        if (!fresh) it->second.first = kMany;
+    }
+    for (std::size_t j = 0; j < b.size(); ++j) {
+        auto it = where.find(b[j].hash);
+        if (it != where.end()) it->second.second = it->second.second == kNone ? static_cast<long>(j) : kMany;
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> anchors;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const auto [ia, jb] = where.find(a[i].hash)->second;
+        if (ia == static_cast<long>(i) && jb >= 0 && equal(a[i], b[static_cast<std::size_t>(jb)]))
+            anchors.emplace_back(i, static_cast<std::size_t>(jb));
+    }
+    // Longest chain increasing in b (patience sorting, O(n log n)).
+    std::vector<std::size_t> tails, previous(anchors.size(), SIZE_MAX);
+    for (std::size_t n = 0; n < anchors.size(); ++n) {
+        auto pos = std::lower_bound(tails.begin(), tails.end(), anchors[n].second,
+                                    [&](std::size_t t, std::size_t value) { return anchors[t].second < value; });
+        if (pos != tails.begin()) previous[n] = *(pos - 1);
+        if (pos == tails.end()) tails.push_back(n);
+        else *pos = n;
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> chain;
+    for (std::size_t n = tails.empty() ? SIZE_MAX : tails.back(); n != SIZE_MAX; n = previous[n])
+        chain.push_back(anchors[n]);
+    std::reverse(chain.begin(), chain.end());
+    chain.emplace_back(a.size(), b.size());   // the end closes the last gap
+    bool minimal = true;
+    std::size_t i = 0, j = 0;
+    for (const auto& [ai, bj] : chain) {
+        minimal = alignSequences(
+                      ai - i, bj - j, [&](std::size_t x, std::size_t y) { return equal(a[i + x], b[j + y]); },
+                      m_options.maxEdits, ops) &&
+                  minimal;
+        if (ai < a.size()) ops.push_back(EditOp::Equal);
+        i = ai + 1;
+        j = bj + 1;
+    }
+    return minimal;
 }
 
 void Comparer::slideToBlocks(std::vector<EditOp>& ops, std::size_t aFirst, std::size_t bFirst) const {

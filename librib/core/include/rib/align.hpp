@@ -39,7 +39,8 @@ bool alignSequences(std::size_t n, std::size_t m, Equal&& equal, std::size_t max
     auto at = [off](std::ptrdiff_t k) { return static_cast<std::size_t>(off + k); };
     std::vector<std::ptrdiff_t> v(static_cast<std::size_t>(2 * off + 1), 0);
     std::vector<std::vector<std::int64_t>> trace;   // v[-d-1 .. d+1] before each round d
-    bool found = an == 0 && bm == 0;
+    // With one side empty the only script is all deletions or all insertions: minimal.
+    bool found = an == 0 || bm == 0;
     std::ptrdiff_t dEnd = 0;
     for (std::ptrdiff_t d = 0; d <= maxD && !found; ++d) {
         auto& row = trace.emplace_back();
@@ -60,8 +61,8 @@ bool alignSequences(std::size_t n, std::size_t m, Equal&& equal, std::size_t max
             }
         }
     }
-    if (!found) {
-        minimal = false;
+    if (!found || an == 0 || bm == 0) {
+        minimal = found;
         ops.insert(ops.end(), static_cast<std::size_t>(an), EditOp::Delete);
         ops.insert(ops.end(), static_cast<std::size_t>(bm), EditOp::Insert);
     } else {
