@@ -162,7 +162,7 @@ TEST_CASE("the ULP change is found in the binary twin too, at its byte offset", 
     CHECK(diff::toString(r.changes[0].a).starts_with("binary:@"));
 }
 
-TEST_CASE("tolerances: --ulps, --abs and --rel accept the 1 ULP change; tighter ones do not", "[diff]") {
+TEST_CASE("tolerances in ULPs, absolute and relative accept the 1 ULP change and tighter ones do not", "[diff]") {
     diff::Options o;
     o.tolerance.ulps = 1;
     CHECK(run(file("scene.rib"), file("one_ulp.rib"), o).summary.same());
@@ -240,7 +240,7 @@ TEST_CASE("an inlined and a referenced archive are the same with archives follow
     CHECK(readArchiveAdded);
 }
 
-TEST_CASE("parameter order swapped is the same; a parameter removed or changed is not", "[diff]") {
+TEST_CASE("parameter order swapped is the same and a parameter removed or changed is not", "[diff]") {
     const Result same = run(memory("a", "Sphere 1 -1 1 360 \"Kd\" [0.5] \"uniform float Ks\" 0.25\n"),
                             memory("b", "Declare \"Ks\" \"uniform float\"\nSphere 1 -1 1 360 \"Ks\" [0.25] \"Kd\" 0.5\n"));
     CHECK(same.lines() == std::vector<std::string>{});
@@ -253,7 +253,7 @@ TEST_CASE("parameter order swapped is the same; a parameter removed or changed i
                        });
 }
 
-TEST_CASE("--ignore and --ignore-comments leave requests and structure comments out", "[diff]") {
+TEST_CASE("ignore rules and ignoreComments leave requests and structure comments out", "[diff]") {
     const Result all = run(file("scene.rib"), file("display_changed.rib"));
     CHECK(all.summary.byKind[static_cast<int>(diff::ChangeKind::CommentRemoved)] == 1);
     CHECK(all.summary.byKind[static_cast<int>(diff::ChangeKind::CommentAdded)] == 1);
@@ -272,7 +272,7 @@ TEST_CASE("--ignore and --ignore-comments leave requests and structure comments 
     CHECK(why == "unknown request 'Displya'");
 }
 
-TEST_CASE("a block's identifier names it in paths (A's name); a renamed one is one changed value", "[diff]") {
+TEST_CASE("a block's identifier names it in paths (A's name) and a renamed one is one changed value", "[diff]") {
     const std::string a = "WorldBegin\nAttributeBegin\nAttribute \"identifier\" \"name\" \"chair\"\nSphere 1 -1 1 360\n"
                           "AttributeEnd\nWorldEnd\n";
     std::string b = a;
