@@ -94,6 +94,11 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
       if(_input MATCHES "/inputs/gen_")
         set_tests_properties("${_test}" PROPERTIES FIXTURES_REQUIRED hostile_inputs)
       endif()
+      if(_tool STREQUAL "ribdiff")
+        # ribdiff reads its two inputs on two threads: CTest schedules it as two processors,
+        # so it does not take the time limit's share of the tools running beside it.
+        set_tests_properties("${_test}" PROPERTIES PROCESSORS 2)
+      endif()
     endforeach()
   endforeach()
 endif()
