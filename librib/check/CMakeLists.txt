@@ -5,7 +5,6 @@ librib_add_library(rib_check EXPORT_NAME check
     src/validator.cpp
     src/validator_params.cpp
     src/validator_arguments.cpp
-    src/validator_primitives.cpp
     src/suppress.cpp
     src/rules.cpp
   PUBLIC_DEPS librib::model librib::reader)

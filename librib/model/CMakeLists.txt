@@ -7,4 +7,5 @@ librib_add_library(rib_model EXPORT_NAME model
     src/matrix.cpp
     src/state.cpp
     src/counts.cpp
+    src/primitive.cpp
   PUBLIC_DEPS librib::core)

@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // The validator: the request's path through the checks, nesting, context, motion blocks,
-// profiles, handles and the end of input (facts §3-§5, Appendix B). Parameters, arguments and
-// primitives are checked in validator_params.cpp, validator_arguments.cpp and
-// validator_primitives.cpp.
+// profiles, handles and the end of input (facts §3-§5, Appendix B). Parameters and arguments
+// are checked in validator_params.cpp and validator_arguments.cpp; primitives by model's rules.
 #include "rib/check/validator.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <set>
 #include <string>
 #include <vector>
@@ -33,49 +31,6 @@ std::optional<Profile> parseProfile(std::string_view s) {
 }
 
 static_assert(static_cast<std::size_t>(Block::EditAttribute) + 1 == kBlockKinds);
-
-// ---- text ------------------------------------------------------------------------------------
-bool Validator::Impl::contains(Names set, std::string_view s) {
-    return std::find(set.begin(), set.end(), s) != set.end();
-}
-
-std::string_view Validator::Impl::closest(Names set, std::string_view s) {
-    std::string_view best;
-    std::size_t bestDistance = s.size() <= 3 ? 1 : (s.size() <= 6 ? 2 : 3);
-    bestDistance += 1;
-    for (std::string_view c : set) {
-        const std::size_t d = editDistance(s, c, 4, true);
-        if (d < bestDistance) {
-            bestDistance = d;
-            best = c;
-        }
-    }
-    return best;
-}
-
-std::string Validator::Impl::q(std::string_view s) {
-    std::string r = "'";
-    r += s;
-    r += '\'';
-    return r;
-}
-
-std::string Validator::Impl::num(double v) {
-    char buf[40];
-    const float fv = static_cast<float>(v);
-    auto r = (static_cast<double>(fv) == v) ? std::to_chars(buf, buf + sizeof buf, fv)
-                                            : std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
-
-std::string Validator::Impl::list(Names set) {
-    std::string r;
-    for (std::string_view s : set) {
-        if (!r.empty()) r += ", ";
-        r += q(s);
-    }
-    return r;
-}
 
 void Validator::Impl::request(const Call& c) {
     const RequestInfo& info = c.info();
@@ -245,9 +200,9 @@ void Validator::Impl::checkContext(const Call& c, const RequestInfo& info) {
                                                                info.category == Category::Geometry &&
                                                                c.id != RequestId::ObjectInstance)
             report(DiagCode::GeometryInCsgOperation, where,
-                   name + " directly inside SolidBegin " + q(solid->op) +
+                   name + " directly inside SolidBegin " + messageQuoted(solid->op) +
                        "; wrap it in SolidBegin \"primitive\"",
-                   openedHere(*solid, "SolidBegin " + q(solid->op) + " opened here"));
+                   openedHere(*solid, "SolidBegin " + messageQuoted(solid->op) + " opened here"));
         break;
     }
     case Context::Root:
@@ -386,6 +341,13 @@ void Validator::Impl::checkHandles(const Call& c) {
     }
 }
 
+void Validator::Impl::checkPrimitive(const Call& c) {
+    const PrimitiveContext context{state.attributes().uStep, state.attributes().vStep, state.colorSamples()};
+    Findings findings;
+    rib::checkPrimitive(c, context, findings);
+    for (Finding& f : findings) report(f.code, f.range, std::move(f.message), std::move(f.notes));
+}
+
 void Validator::Impl::finish() {
     if (finished) return;
     finished = true;
@@ -422,12 +384,12 @@ void Validator::Impl::finish() {
         const auto* e = unused[i];
         if (i == kListed && unused.size() > kListed + 1) {
             report(DiagCode::UnusedDeclaration, e->second.at,
-                   q(e->first) + " and " + std::to_string(unused.size() - kListed - 1) +
+                   messageQuoted(e->first) + " and " + std::to_string(unused.size() - kListed - 1) +
                        " more declarations after it are never used",
-                   {DiagnosticNote{unused.back()->second.at, "the last of them, " + q(unused.back()->first) + ", here"}});
+                   {DiagnosticNote{unused.back()->second.at, "the last of them, " + messageQuoted(unused.back()->first) + ", here"}});
             break;
         }
-        report(DiagCode::UnusedDeclaration, e->second.at, q(e->first) + " is declared but never used");
+        report(DiagCode::UnusedDeclaration, e->second.at, messageQuoted(e->first) + " is declared but never used");
     }
 }
 

@@ -55,25 +55,14 @@ void Validator::Impl::checkValues(const Call& c) {
         for (std::size_t k = 0; k < p.value.floats.size(); ++k)
             if (!std::isfinite(p.value.floats[k])) {
                 report(DiagCode::NonFinite, p.value.range.valid() ? p.value.range : at(p, c),
-                       "parameter " + q(p.name) + " value " + std::to_string(k) + " is " +
+                       "parameter " + messageQuoted(p.name) + " value " + std::to_string(k) + " is " +
                            (std::isnan(p.value.floats[k]) ? "NaN" : "infinite"));
                 break;
             }
 }
 
 void Validator::Impl::enumArg(const Call& c, std::size_t arg, Names allowed, bool closed, std::string_view what) {
-    if (arg >= c.args.size() || c.args[arg].strings.empty()) return;
-    const std::string_view v = c.args[arg].strings[0];
-    if (contains(allowed, v)) return;
-    const std::string_view near = closest(allowed, v);
-    if (closed) {
-        report(DiagCode::InvalidEnum, at(c.args[arg], c),
-               q(v) + " is not a valid " + std::string(what) +
-                   (near.empty() ? "; expected one of " + list(allowed) : "; did you mean " + q(near) + "?"));
-    } else if (!near.empty()) {
-        report(DiagCode::UnknownName, at(c.args[arg], c),
-               "unknown " + std::string(what) + " " + q(v) + "; did you mean " + q(near) + "?");
-    }
+    if (auto f = enumArgument(c, arg, allowed, closed, what)) report(f->code, f->range, std::move(f->message));
 }
 
 void Validator::Impl::range(const Call& c, std::size_t arg, bool ok, const std::string& msg) {
@@ -86,13 +75,13 @@ void Validator::Impl::checkArguments(const Call& c) {
     case RequestId::Format:
         if (c.args.size() >= 3) {
             // -1 means "keep the default" in prman and BMRT output.
-            range(c, 0, fl(c, 0) > 0 || fl(c, 0) == -1, "Format x resolution must be > 0, is " + num(fl(c, 0)));
-            range(c, 1, fl(c, 1) > 0 || fl(c, 1) == -1, "Format y resolution must be > 0, is " + num(fl(c, 1)));
-            range(c, 2, fl(c, 2) > 0 || fl(c, 2) == -1, "Format pixel aspect ratio must be > 0, is " + num(fl(c, 2)));
+            range(c, 0, fl(c, 0) > 0 || fl(c, 0) == -1, "Format x resolution must be > 0, is " + messageNumber(fl(c, 0)));
+            range(c, 1, fl(c, 1) > 0 || fl(c, 1) == -1, "Format y resolution must be > 0, is " + messageNumber(fl(c, 1)));
+            range(c, 2, fl(c, 2) > 0 || fl(c, 2) == -1, "Format pixel aspect ratio must be > 0, is " + messageNumber(fl(c, 2)));
         }
         break;
     case RequestId::FrameAspectRatio:
-        if (hasFloats(c, 0, 1)) range(c, 0, fl(c, 0) > 0, "FrameAspectRatio must be > 0, is " + num(fl(c, 0)));
+        if (hasFloats(c, 0, 1)) range(c, 0, fl(c, 0) > 0, "FrameAspectRatio must be > 0, is " + messageNumber(fl(c, 0)));
         break;
     case RequestId::ScreenWindow:
         if (hasFloats(c, 0, 4)) {
@@ -104,7 +93,7 @@ void Validator::Impl::checkArguments(const Call& c) {
         if (hasFloats(c, 0, 4)) {
             const float x0 = fl(c, 0, 0), x1 = fl(c, 0, 1), y0 = fl(c, 0, 2), y1 = fl(c, 0, 3);
             range(c, 0, x0 >= 0 && x1 <= 1 && y0 >= 0 && y1 <= 1,
-                  "CropWindow must lie inside [0, 1]: " + num(x0) + " " + num(x1) + " " + num(y0) + " " + num(y1));
+                  "CropWindow must lie inside [0, 1]: " + messageNumber(x0) + " " + messageNumber(x1) + " " + messageNumber(y0) + " " + messageNumber(y1));
             range(c, 0, x0 < x1 && y0 < y1, "CropWindow needs xmin < xmax and ymin < ymax");
         }
         break;
@@ -114,14 +103,14 @@ void Validator::Impl::checkArguments(const Call& c) {
             const float f = fov->value.floats[0];
             if (!(f > 0 && f < 180))
                 report(DiagCode::OutOfRange, fov->value.range.valid() ? fov->value.range : at(*fov, c),
-                       "field of view must be in (0, 180) degrees, is " + num(f));
+                       "field of view must be in (0, 180) degrees, is " + messageNumber(f));
         }
         break;
     case RequestId::Clipping:
         if (c.args.size() >= 2) {
-            range(c, 0, fl(c, 0) > 0, "Clipping near plane must be > 0, is " + num(fl(c, 0)));
+            range(c, 0, fl(c, 0) > 0, "Clipping near plane must be > 0, is " + messageNumber(fl(c, 0)));
             range(c, 1, fl(c, 1) > fl(c, 0),
-                  "Clipping far plane (" + num(fl(c, 1)) + ") must be beyond the near plane (" + num(fl(c, 0)) + ")");
+                  "Clipping far plane (" + messageNumber(fl(c, 1)) + ") must be beyond the near plane (" + messageNumber(fl(c, 0)) + ")");
         }
         break;
     case RequestId::DepthOfField:
@@ -130,15 +119,15 @@ void Validator::Impl::checkArguments(const Call& c) {
                 range(c, i, fl(c, i) > 0, "DepthOfField arguments must be > 0");
         break;
     case RequestId::Shutter:
-        if (c.args.size() >= 2) range(c, 1, fl(c, 0) <= fl(c, 1), "Shutter closes (" + num(fl(c, 1)) + ") before it opens (" + num(fl(c, 0)) + ")");
+        if (c.args.size() >= 2) range(c, 1, fl(c, 0) <= fl(c, 1), "Shutter closes (" + messageNumber(fl(c, 1)) + ") before it opens (" + messageNumber(fl(c, 0)) + ")");
         break;
     case RequestId::PixelVariance:
         if (hasFloats(c, 0, 1)) range(c, 0, fl(c, 0) >= 0, "PixelVariance must be >= 0");
         break;
     case RequestId::PixelSamples:
         if (c.args.size() >= 2) {
-            range(c, 0, fl(c, 0) >= 1, "PixelSamples must be >= 1, x is " + num(fl(c, 0)));
-            range(c, 1, fl(c, 1) >= 1, "PixelSamples must be >= 1, y is " + num(fl(c, 1)));
+            range(c, 0, fl(c, 0) >= 1, "PixelSamples must be >= 1, x is " + messageNumber(fl(c, 0)));
+            range(c, 1, fl(c, 1) >= 1, "PixelSamples must be >= 1, y is " + messageNumber(fl(c, 1)));
         }
         break;
     case RequestId::PixelFilter:
@@ -150,8 +139,8 @@ void Validator::Impl::checkArguments(const Call& c) {
         break;
     case RequestId::Exposure:
         if (c.args.size() >= 2) {
-            range(c, 0, fl(c, 0) > 0, "Exposure gain must be > 0, is " + num(fl(c, 0)));
-            range(c, 1, fl(c, 1) > 0, "Exposure gamma must be > 0, is " + num(fl(c, 1)));
+            range(c, 0, fl(c, 0) > 0, "Exposure gain must be > 0, is " + messageNumber(fl(c, 0)));
+            range(c, 1, fl(c, 1) > 0, "Exposure gamma must be > 0, is " + messageNumber(fl(c, 1)));
         }
         break;
     case RequestId::Quantize:
@@ -199,7 +188,7 @@ void Validator::Impl::checkArguments(const Call& c) {
         }
         break;
     case RequestId::ShadingRate:
-        if (hasFloats(c, 0, 1)) range(c, 0, fl(c, 0) > 0, "ShadingRate must be > 0, is " + num(fl(c, 0)));
+        if (hasFloats(c, 0, 1)) range(c, 0, fl(c, 0) > 0, "ShadingRate must be > 0, is " + messageNumber(fl(c, 0)));
         break;
     case RequestId::ShadingInterpolation: enumArg(c, 0, kShadingInterpolation, true, "shading interpolation"); break;
     case RequestId::Orientation: enumArg(c, 0, kOrientations, true, "orientation"); break;
@@ -236,36 +225,27 @@ void Validator::Impl::checkArguments(const Call& c) {
             for (std::size_t i = 1; i < times.size(); ++i)
                 if (!(times[i] > times[i - 1])) {
                     report(DiagCode::MotionTimes, at(t, c),
-                           "MotionBegin times must increase: " + num(times[i - 1]) + " then " + num(times[i]));
+                           "MotionBegin times must increase: " + messageNumber(times[i - 1]) + " then " + messageNumber(times[i]));
                     break;
                 }
         }
         break;
     case RequestId::TrimCurve:
-        trimCurve(c);
+        if (auto f = trimCurveArrays(c)) report(f->code, f->range, std::move(f->message));
         break;
     // transformations
     case RequestId::Transform:
     case RequestId::ConcatTransform:
-        if (hasFloats(c, 0, 16) && c.args[0].floats.size() >= 16) singular(c, Matrix4::fromFloats(c.args[0].floats.data()));
-        break;
     case RequestId::Scale:
-        if (c.args.size() >= 3) singular(c, Matrix4::scale(fl(c, 0), fl(c, 1), fl(c, 2)));
+    case RequestId::Skew:
+        if (auto f = transformFinding(c)) report(f->code, f->range, std::move(f->message));
         break;
     case RequestId::Perspective:
-        if (hasFloats(c, 0, 1)) range(c, 0, fl(c, 0) > 0 && fl(c, 0) < 180, "Perspective field of view must be in (0, 180), is " + num(fl(c, 0)));
+        if (hasFloats(c, 0, 1)) range(c, 0, fl(c, 0) > 0 && fl(c, 0) < 180, "Perspective field of view must be in (0, 180), is " + messageNumber(fl(c, 0)));
         break;
     case RequestId::Rotate:
         if (c.args.size() >= 4 && fl(c, 0) != 0 && fl(c, 1) == 0 && fl(c, 2) == 0 && fl(c, 3) == 0)
             range(c, 1, false, "Rotate axis is the zero vector");
-        break;
-    case RequestId::Skew:
-        if (hasFloats(c, 0, 7)) {
-            const Matrix4 m = Matrix4::skew(fl(c, 0, 0), {fl(c, 0, 1), fl(c, 0, 2), fl(c, 0, 3)}, {fl(c, 0, 4), fl(c, 0, 5), fl(c, 0, 6)});
-            if (fl(c, 0, 0) != 0 && m == Matrix4::identity())
-                report(DiagCode::SingularTransform, at(c.args[0], c),
-                       "Skew angle " + num(fl(c, 0, 0)) + " cannot turn the first direction towards the second; the request has no effect");
-        }
         break;
     // references
     case RequestId::ReadArchive:
@@ -296,16 +276,9 @@ void Validator::Impl::checkArguments(const Call& c) {
     }
 }
 
-void Validator::Impl::singular(const Call& c, const Matrix4& m) {
-    if (!m.isFinite()) return;   // non-finite is reported on the values
-    if (transformValidity(m) != TransformValidity::Valid)
-        report(DiagCode::SingularTransform, c.args.empty() ? c.range : at(c.args[0], c),
-               std::string(c.name()) + " is singular: it collapses space to a plane, line or point");
-}
-
 void Validator::Impl::unsafe(const SourceRange& r, std::string_view type, std::string_view program) {
     report(DiagCode::UnsafeProcedural, r,
-           "procedural " + q(type) + (program.empty() ? "" : " runs " + q(program)) +
+           "procedural " + messageQuoted(type) + (program.empty() ? "" : " runs " + messageQuoted(program)) +
                "; it executes external code when rendered (ribcheck never runs it)");
 }
 
@@ -318,7 +291,7 @@ void Validator::Impl::referenceAt(const Call& c, const SourceRange& r, std::stri
     if (name.empty()) return;
     if (state.hasInlineArchive(name) || search.inlineArchives.count(name)) return;
     if (isAbsolutePath(name))
-        report(DiagCode::AbsolutePath, r, "absolute path " + q(name) + " will not resolve on other machines; use a search path");
+        report(DiagCode::AbsolutePath, r, "absolute path " + messageQuoted(name) + " will not resolve on other machines; use a search path");
     if (!options.checkReferences) return;
     const FileId file = r.file != kNoFile ? r.file : c.range.file;
     std::string once(name);   // each missing target once per file (a zip once for all its members)

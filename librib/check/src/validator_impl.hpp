@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The validator's private state, shared by its parts: validator.cpp (the request, nesting,
 // context, motion blocks, profiles, handles, end of input), validator_params.cpp (parameter
-// lists and declarations), validator_arguments.cpp (argument values, ranges, enumerations,
-// transforms, references) and validator_primitives.cpp (primitive topology and value counts).
+// lists and declarations) and validator_arguments.cpp (argument values, ranges, enumerations,
+// transforms, references). The rules of primitives are model's (rib/model/primitive.hpp).
 #pragma once
 
 #include <array>
@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "rib/check/validator.hpp"
-#include "rib/model/counts.hpp"
-#include "rib/model/matrix.hpp"
+#include "rib/model/primitive.hpp"
+#include "rib/spelling.hpp"
 
 namespace rib {
 
@@ -129,14 +129,6 @@ struct Validator::Impl {
         return {DiagnosticNote{o.range, msg}};
     }
 
-    // ---- text --------------------------------------------------------------------------------
-    static bool contains(Names set, std::string_view s);
-    /// The closest name of `set` within the did-you-mean distance, or empty.
-    static std::string_view closest(Names set, std::string_view s);
-    static std::string q(std::string_view s);
-    static std::string num(double v);
-    static std::string list(Names set);
-
     // ---- the request, nesting, context, motion, profile (validator.cpp) ---------------------
     void request(const Call& c);
     void decideMode(const Call& c);
@@ -156,7 +148,6 @@ struct Validator::Impl {
     std::optional<std::size_t> earlierParam(const Call& c, std::size_t i);
     std::unordered_map<std::string_view, std::size_t> paramIndex;   // earlierParam's, for the current request
     void checkParams(const Call& c, const RequestInfo& info);
-    static bool emptyArrayDeclaration(const Param& p);
     void checkPlainCount(const Call& c, const Param& p);
     void checkDeclare(const Call& c);
     static bool sameType(const TypeSpec& a, const TypeSpec& b);
@@ -166,29 +157,12 @@ struct Validator::Impl {
     void enumArg(const Call& c, std::size_t arg, Names allowed, bool closed, std::string_view what);
     void range(const Call& c, std::size_t arg, bool ok, const std::string& msg);
     void checkArguments(const Call& c);
-    void singular(const Call& c, const Matrix4& m);
     void unsafe(const SourceRange& r, std::string_view type, std::string_view program);
     void reference(const Call& c, std::size_t arg, std::string_view name);
     void referenceAt(const Call& c, const SourceRange& r, std::string_view name);
 
-    // ---- primitives (validator_primitives.cpp) -----------------------------------------------
-    struct Position {
-        const Param* param = nullptr;
-        std::size_t perVertex = 3;
-        std::size_t count() const { return param ? param->value.size() / perVertex : 0; }
-    };
-    Position position(const Call& c) const;
-    bool needPosition(const Call& c, const Position& pos);
-    std::size_t indices(const Call& c, std::size_t arg, std::size_t nP, bool havePositions);
-    bool sumMatches(const Call& c, std::size_t countsArg, std::size_t arrayArg, const char* countsName,
-                    const char* arrayName);
-    class DegenerateFaces;
+    // ---- primitives (validator.cpp; the rules are model's, rib/model/primitive.hpp) ---------
     void checkPrimitive(const Call& c);
-    bool knots(const Call& c, std::size_t arg, std::int32_t n, std::int32_t order, char dir);
-    void blobbyCode(const Call& c, std::int32_t nleaf);
-    void trimCurve(const Call& c);
-    void subdivTags(const Call& c, std::size_t perTag);
-    void checkCounts(const Call& c, const ClassCounts& k, bool vertexOnly);
 
     // ---- end of input (validator.cpp) --------------------------------------------------------
     // ---- end of input ------------------------------------------------------------------------

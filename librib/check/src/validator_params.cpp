@@ -29,31 +29,13 @@ void Validator::Impl::checkParams(const Call& c, const RequestInfo& info) {
         const Param& p = c.params[i];
         if (const auto j = earlierParam(c, i))
             report(DiagCode::DuplicateParameter, at(p, c),
-                   "parameter " + q(p.name) + " given twice; the last value wins",
+                   "parameter " + messageQuoted(p.name) + " given twice; the last value wins",
                    {DiagnosticNote{at(c.params[*j], c), "first given here"}});
         switch (p.source) {
-        case DeclSource::Malformed: {
-            if (emptyArrayDeclaration(p)) continue;
-            std::string why;
-            bool malformed = false;
-            parseInlineDeclaration(p.token, &malformed, &why);
-            report(DiagCode::MalformedDeclaration, at(p, c),
-                   "inline declaration " + q(p.token) + " does not parse" + (why.empty() ? "" : ": " + why));
+        case DeclSource::Malformed:
+        case DeclSource::Unknown:
+            if (auto f = declarationFinding(c, i)) report(f->code, f->range, std::move(f->message));
             continue;
-        }
-        case DeclSource::Unknown: {
-            // Primitives need the class and type to count values; shaders, options and
-            // attributes are typed by the shader or the renderer that knows them.
-            if (info.category == Category::Geometry)
-                report(DiagCode::UndeclaredParameter, at(p, c),
-                       "parameter " + q(p.token) + " of " + std::string(info.name) +
-                           " is not declared; Declare it or write an inline declaration");
-            else
-                report(DiagCode::ImplicitParameter, at(p, c),
-                       "parameter " + q(p.token) + " of " + std::string(info.name) +
-                           " is not declared; renderers that do not know it will reject it");
-            continue;
-        }
         case DeclSource::Declared:
             if (auto it = declared.find(p.name); it != declared.end()) it->second.used = true;
             break;
@@ -62,42 +44,22 @@ void Validator::Impl::checkParams(const Call& c, const RequestInfo& info) {
                 const TypeSpec& g = it->second.spec;
                 if (g.type != p.spec.type || g.arraySize != p.spec.arraySize)
                     report(DiagCode::InlineTypeMismatch, at(p, c),
-                           "inline declaration " + q(p.token) + " differs from the declared type " +
-                               q(toString(g)),
+                           "inline declaration " + messageQuoted(p.token) + " differs from the declared type " +
+                               messageQuoted(toString(g)),
                            {DiagnosticNote{it->second.at, "declared here"}});
             }
             break;
         case DeclSource::Predefined: break;
         }
-        // Element type.
-        const ValueType want = p.spec.valueElement();
-        const Value& v = p.value;
-        std::string got;
-        if (v.type == ValueType::EmptyArray) continue;
-        if (want == ValueType::Int && !v.floats.empty()) got = "real numbers";
-        else if (want == ValueType::String && v.isNumeric()) got = "numbers";
-        else if (want != ValueType::String && v.isString()) got = "strings";
-        if (!got.empty()) {
-            report(DiagCode::ParameterType, p.value.range.valid() ? p.value.range : at(p, c),
-                   "parameter " + q(p.name) + " is declared " + q(toString(p.spec)) +
-                       " but has " + got);
+        if (p.value.type == ValueType::EmptyArray) continue;
+        if (auto f = elementTypeFinding(c, i)) {
+            report(f->code, f->range, std::move(f->message));
             continue;
         }
         if (info.category != Category::Geometry) checkPlainCount(c, p);
     }
     if (c.id == RequestId::Declare) checkDeclare(c);
     search.apply(c);
-}
-
-/// prman writes `"int[0] name" []` for empty connection lists; accept that form.
-bool Validator::Impl::emptyArrayDeclaration(const Param& p) {
-    if (p.value.size() != 0) return false;
-    std::string token(p.token);
-    const std::size_t pos = token.find("[0]");
-    if (pos == std::string::npos) return false;
-    token.replace(pos, 3, "[1]");
-    bool malformed = false;
-    return parseInlineDeclaration(token, &malformed).has_value();
 }
 
 /// Non-primitive requests (shaders, options, attributes): one element per parameter.
@@ -108,7 +70,7 @@ void Validator::Impl::checkPlainCount(const Call& c, const Param& p) {
     if (want == 0 || have == want) return;
     report(have < want ? DiagCode::ValueCountShort : DiagCode::ValueCountLong,
            p.value.range.valid() ? p.value.range : at(p, c),
-           "parameter " + q(p.name) + " (" + toString(p.spec) + ") needs " + std::to_string(want) +
+           "parameter " + messageQuoted(p.name) + " (" + toString(p.spec) + ") needs " + std::to_string(want) +
                " value" + (want == 1 ? "" : "s") + ", has " + std::to_string(have));
 }
 
@@ -119,7 +81,7 @@ void Validator::Impl::checkDeclare(const Call& c) {
     const auto spec = parseTypeSpec(decl, &why);
     if (!spec) {
         report(DiagCode::MalformedDeclaration, at(c.args[1], c),
-               "declaration " + q(decl) + " of " + q(name) + " does not parse" +
+               "declaration " + messageQuoted(decl) + " of " + messageQuoted(name) + " does not parse" +
                    (why.empty() ? "" : ": " + why));
         return;
     }
@@ -130,8 +92,8 @@ void Validator::Impl::checkDeclare(const Call& c) {
     if (it != declared.end()) {
         if (!sameType(it->second.spec, *spec))
             report(DiagCode::RedeclaredType, at(c.args[1], c),
-                   q(name) + " redeclared as " + q(toString(*spec)) + ", was " +
-                       q(toString(it->second.spec)),
+                   messageQuoted(name) + " redeclared as " + messageQuoted(toString(*spec)) + ", was " +
+                       messageQuoted(toString(it->second.spec)),
                    {DiagnosticNote{it->second.at, "previous declaration here"}});
         it->second.at = c.range;
         it->second.spec = *spec;
@@ -142,8 +104,8 @@ void Validator::Impl::checkDeclare(const Call& c) {
     if (const TypeSpec* pre = DeclarationTable::predefined(name);
         pre && (pre->type != spec->type || pre->arraySize != spec->arraySize))
         report(DiagCode::RedeclaredType, at(c.args[1], c),
-               "standard parameter " + q(name) + " redeclared as " + q(toString(*spec)) +
-                   ", predefined as " + q(toString(*pre)));
+               "standard parameter " + messageQuoted(name) + " redeclared as " + messageQuoted(toString(*spec)) +
+                   ", predefined as " + messageQuoted(toString(*pre)));
     declared.emplace(std::string(name), Declared{c.range, *spec, false});
 }
 

@@ -225,8 +225,22 @@ std::string realText(float f) { return spell(putReal, f); }
 std::string doubleText(double d) { return spell(putDouble, d); }
 std::string intText(std::int32_t v) { return spell(putInt, v); }
 
+std::string messageNumber(double v) {
+    const float f = static_cast<float>(v);
+    return static_cast<double>(f) == v || std::isnan(v) ? floatText(f) : doubleText(v);
+}
+
 // ---------------------------------------------------------------------------------------
 // Strings
+
+std::string messageQuoted(std::string_view s) {
+    std::string r;
+    r.reserve(s.size() + 2);
+    r += '\'';
+    r += s;
+    r += '\'';
+    return r;
+}
 
 std::string quoted(std::string_view s) {
     std::string out;

@@ -96,6 +96,13 @@ void appendQuoted(Out& out, std::string_view s) {
 }
 std::string quoted(std::string_view s);
 
+/// A name or a value from input as a diagnostic message quotes it: 'text' (the engine makes
+/// messages safe for display, so nothing is escaped here).
+std::string messageQuoted(std::string_view s);
+/// A number in a diagnostic message: the float's shortest spelling when `v` is a float (an
+/// RtFloat widened), else the double's; infinities as above (±1e39), never `inf`.
+std::string messageNumber(double v);
+
 /// Appends input text for a human or a JSON reader: printable ASCII, tab and well-formed
 /// UTF-8 are copied; every other byte (C0 controls but tab, DEL, bytes that do not form
 /// well-formed UTF-8) becomes `\xNN`, and the code points that a terminal or an editor acts

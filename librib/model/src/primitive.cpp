@@ -1,16 +1,21 @@
 // SPDX-License-Identifier: Apache-2.0
-// The validator's primitive checks: positions, index ranges, nverts sums, degenerate faces,
-// knot vectors, Blobby code, TrimCurve arrays, subdivision tags and the value counts per
-// storage class (facts §6).
+// The rules of primitive requests (facts §4, §6), one function each; see primitive.hpp.
+#include "rib/model/primitive.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "validator_impl.hpp"
+#include "rib/declare.hpp"
+#include "rib/model/matrix.hpp"
+#include "rib/request.hpp"
+#include "rib/spelling.hpp"
 
 namespace rib {
+
+bool Finding::isError() const { return diagInfo(code).severity == Severity::Error; }
 
 namespace {
 
@@ -64,14 +69,106 @@ bool indicesWithin(std::span<const std::int32_t> idx, std::size_t nP) {
                        [&](std::int32_t i) { return i >= 0 && static_cast<std::size_t>(i) < nP; });
 }
 
-}  // namespace
+
+SourceRange at(const Value& v, const Call& c) { return v.range.valid() ? v.range : c.range; }
+SourceRange at(const Param& p, const Call& c) {
+    return p.tokenRange.valid() ? p.tokenRange : (p.value.range.valid() ? p.value.range : c.range);
+}
+float fl(const Call& c, std::size_t arg, std::size_t i = 0) {
+    if (arg >= c.args.size()) return 0;
+    const Value& v = c.args[arg];
+    if (i < v.floats.size()) return v.floats[i];
+    if (i < v.ints.size()) return static_cast<float>(v.ints[i]);
+    return 0;
+}
+bool hasFloats(const Call& c, std::size_t arg, std::size_t n) {
+    return arg < c.args.size() && c.args[arg].isNumeric() && c.args[arg].size() >= n;
+}
+std::string_view str(const Call& c, std::size_t arg) {
+    if (arg >= c.args.size() || c.args[arg].strings.empty()) return {};
+    return c.args[arg].strings[0];
+}
+std::span<const std::int32_t> ints(const Call& c, std::size_t arg) {
+    if (arg >= c.args.size()) return {};
+    return c.args[arg].ints;
+}
+using Names = std::span<const std::string_view>;
+bool contains(Names set, std::string_view s) { return std::find(set.begin(), set.end(), s) != set.end(); }
+/// The closest name of `set` within the did-you-mean distance, or empty.
+std::string_view closest(Names set, std::string_view s) {
+    std::string_view best;
+    std::size_t bestDistance = s.size() <= 3 ? 1 : (s.size() <= 6 ? 2 : 3);
+    bestDistance += 1;
+    for (std::string_view c : set) {
+        const std::size_t d = editDistance(s, c, 4, true);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = c;
+        }
+    }
+    return best;
+}
+std::string list(Names set) {
+    std::string r;
+    for (std::string_view s : set) {
+        if (!r.empty()) r += ", ";
+        r += messageQuoted(s);
+    }
+    return r;
+}
+std::string q(std::string_view s) { return messageQuoted(s); }
+std::string num(double v) { return messageNumber(v); }
+
+/// The rules of one request, collecting findings (the validator's former checks, unchanged).
+class Checker {
+public:
+    Checker(const PrimitiveContext& context, Findings& out) : m_context(context), m_out(out) {}
+
+    void report(DiagCode code, const SourceRange& r, std::string msg, std::vector<DiagnosticNote> notes = {},
+                std::optional<std::size_t> param = std::nullopt) {
+        m_out.push_back(Finding{code, r, std::move(msg), std::move(notes), param});
+    }
+    void range(const Call& c, std::size_t arg, bool ok, const std::string& msg) {
+        if (!ok) report(DiagCode::OutOfRange, arg < c.args.size() ? at(c.args[arg], c) : c.range, msg);
+    }
+    void enumArg(const Call& c, std::size_t arg, Names allowed, bool closed, std::string_view what) {
+        if (auto f = enumArgument(c, arg, allowed, closed, what)) m_out.push_back(std::move(*f));
+    }
+
+    Position position(const Call& c) const;
+    bool needPosition(const Call& c, const Position& pos);
+    std::size_t indices(const Call& c, std::size_t arg, std::size_t nP, bool havePositions);
+    bool sumMatches(const Call& c, std::size_t countsArg, std::size_t arrayArg, const char* countsName,
+                    const char* arrayName);
+    void checkPrimitive(const Call& c);
+    bool knots(const Call& c, std::size_t arg, std::int32_t n, std::int32_t order, char dir);
+    void blobbyCode(const Call& c, std::int32_t nleaf);
+    void trimCurve(const Call& c);
+    void subdivTags(const Call& c, std::size_t perTag);
+    void checkCounts(const Call& c, const ClassCounts& k, bool vertexOnly);
+
+    std::optional<PrimitiveCounts> counts;   ///< checkPrimitive's, when the request is countable
+
+private:
+    struct Attributes {
+        std::int32_t uStep, vStep;
+    };
+    struct State {
+        const PrimitiveContext& context;
+        Attributes attributes() const { return {context.uStep, context.vStep}; }
+        std::uint32_t colorSamples() const { return context.colorSamples; }
+    };
+    const PrimitiveContext& m_context;
+    Findings& m_out;
+    State state{m_context};
+};
 
 /// Collects the degenerate faces or loops of one primitive and reports them once: the
 /// first in the message, the number and the next few in a note (an extruded outline can
 /// have thousands; one finding per face would bury everything else).
-class Validator::Impl::DegenerateFaces {
+class DegenerateFaces {
 public:
-    DegenerateFaces(Impl& impl, std::string_view request, std::string_view unit, const SourceRange& where)
+    DegenerateFaces(Checker& impl, std::string_view request, std::string_view unit, const SourceRange& where)
         : m_impl(impl), m_request(request), m_unit(unit), m_where(where) {}
     /// `label()` names the face or loop; it is only called for the ones reported.
     template <class Label>
@@ -97,24 +194,17 @@ public:
 
 private:
     static constexpr std::size_t kListed = 4;
-    Impl& m_impl;
+    Checker& m_impl;
     std::string m_request, m_unit;
     SourceRange m_where;
     std::size_t m_count = 0;
     std::string m_first, m_more;
 };
 
-Validator::Impl::Position Validator::Impl::position(const Call& c) const {
-    Position pos;
-    for (const Param& p : c.params) {
-        if (p.name == "P") return Position{&p, 3};
-        if (p.name == "Pw") pos = Position{&p, 4};
-        if (p.name == "Pz" && !pos.param) pos = Position{&p, 1};
-    }
-    return pos;
-}
 
-bool Validator::Impl::needPosition(const Call& c, const Position& pos) {
+Position Checker::position(const Call& c) const { return positionOf(c); }
+
+bool Checker::needPosition(const Call& c, const Position& pos) {
     if (pos.param) return true;
     report(DiagCode::MissingPosition, c.nameRange.valid() ? c.nameRange : c.range,
            std::string(c.name()) + " has no \"P\" (or \"Pw\") parameter");
@@ -122,7 +212,7 @@ bool Validator::Impl::needPosition(const Call& c, const Position& pos) {
 }
 
 /// Checks indices against the vertex count; returns max index + 1.
-std::size_t Validator::Impl::indices(const Call& c, std::size_t arg, std::size_t nP, bool havePositions) {
+std::size_t Checker::indices(const Call& c, std::size_t arg, std::size_t nP, bool havePositions) {
     const auto idx = ints(c, arg);
     std::int64_t maxIndex = -1;
     for (std::size_t i = 0; i < idx.size(); ++i) {
@@ -145,7 +235,7 @@ std::size_t Validator::Impl::indices(const Call& c, std::size_t arg, std::size_t
     return n;
 }
 
-bool Validator::Impl::sumMatches(const Call& c, std::size_t countsArg, std::size_t arrayArg, const char* countsName,
+bool Checker::sumMatches(const Call& c, std::size_t countsArg, std::size_t arrayArg, const char* countsName,
                                  const char* arrayName) {
     if (countsArg >= c.args.size() || arrayArg >= c.args.size()) return false;
     const std::size_t want = sum(ints(c, countsArg)), have = c.args[arrayArg].size();
@@ -157,7 +247,7 @@ bool Validator::Impl::sumMatches(const Call& c, std::size_t countsArg, std::size
     return false;
 }
 
-void Validator::Impl::checkPrimitive(const Call& c) {
+void Checker::checkPrimitive(const Call& c) {
     ClassCounts k;
     bool countable = true;
     const Position pos = position(c);
@@ -281,6 +371,7 @@ void Validator::Impl::checkPrimitive(const Call& c) {
         k.vertex = static_cast<std::uint64_t>(nu) * static_cast<std::uint64_t>(nv);   // < 2^62
         if (!su || !sv) {
             // Only the vertex count is known.
+            counts = PrimitiveCounts{k, true};
             checkCounts(c, k, true);
             return;
         }
@@ -405,10 +496,12 @@ void Validator::Impl::checkPrimitive(const Call& c) {
         countable = false;   // ObjectInstance, Procedural*, Geometry, Volume
         break;
     }
-    if (countable) checkCounts(c, k, false);
+    if (!countable) return;
+    counts = PrimitiveCounts{k, false};
+    checkCounts(c, k, false);
 }
 
-bool Validator::Impl::knots(const Call& c, std::size_t arg, std::int32_t n, std::int32_t order, char dir) {
+bool Checker::knots(const Call& c, std::size_t arg, std::int32_t n, std::int32_t order, char dir) {
     const Value& v = c.args[arg];
     const std::size_t want = static_cast<std::size_t>(std::max<std::int64_t>(0, std::int64_t{n} + order));
     if (v.size() != want) {
@@ -430,7 +523,7 @@ bool Validator::Impl::knots(const Call& c, std::size_t arg, std::int32_t n, std:
 /// Walks the Blobby code array (facts §6.6): leaf float/string operands must lie inside
 /// their arrays, operator operands must name earlier items, and the leaves must number
 /// nleaf. Stops quietly at an opcode it does not know (renderer extensions).
-void Validator::Impl::blobbyCode(const Call& c, std::int32_t nleaf) {
+void Checker::blobbyCode(const Call& c, std::int32_t nleaf) {
     if (c.args.size() < 4) return;
     const auto code = ints(c, 1);
     const std::size_t nFloats = c.args[2].size(), nStrings = c.args[3].size();
@@ -520,7 +613,7 @@ void Validator::Impl::blobbyCode(const Call& c, std::int32_t nleaf) {
 
 /// TrimCurve array lengths (facts §6.3): order, min, max and n per curve; knots
 /// Σ(order + n); u, v, w Σn.
-void Validator::Impl::trimCurve(const Call& c) {
+void Checker::trimCurve(const Call& c) {
     if (c.args.size() < 9) return;
     const std::size_t curves = sum(ints(c, 0));
     const char* names[] = {"ncurves", "order", "knot", "min", "max", "n", "u", "v", "w"};
@@ -551,7 +644,7 @@ void Validator::Impl::trimCurve(const Call& c) {
         }
 }
 
-void Validator::Impl::subdivTags(const Call& c, std::size_t perTag) {
+void Checker::subdivTags(const Call& c, std::size_t perTag) {
     if (c.args.size() < 7) return;
     const auto tags = c.args[3].strings;
     const auto nargs = ints(c, 4);
@@ -599,7 +692,7 @@ void Validator::Impl::subdivTags(const Call& c, std::size_t perTag) {
                "stringargs has " + std::to_string(c.args[7].size()) + " values; nargs ask for " + std::to_string(nStrings));
 }
 
-void Validator::Impl::checkCounts(const Call& c, const ClassCounts& k, bool vertexOnly) {
+void Checker::checkCounts(const Call& c, const ClassCounts& k, bool vertexOnly) {
     for (const Param& p : c.params) {
         if (p.value.type == ValueType::EmptyArray) continue;
         if (vertexOnly && p.spec.storage != StorageClass::Vertex) continue;
@@ -619,8 +712,180 @@ void Validator::Impl::checkCounts(const Call& c, const ClassCounts& k, bool vert
                std::string(toString(p.spec.storage)) + " " + q(p.name) + " on " + std::string(c.name()) + " needs " +
                    std::to_string(e->elements) + " × " + std::to_string(e->perElement) + " = " +
                    (e->total ? std::to_string(*e->total) : std::string("more than 2^64")) + " values, has " +
-                   std::to_string(have));
+                   std::to_string(have),
+               {}, static_cast<std::size_t>(&p - c.params.data()));
     }
+}
+
+
+}  // namespace
+
+namespace {
+/// One finding of a Checker run, or none.
+std::optional<Finding> single(Findings&& f) {
+    if (f.empty()) return std::nullopt;
+    return std::move(f.front());
+}
+}  // namespace
+
+std::optional<PrimitiveCounts> checkPrimitive(const Call& c, const PrimitiveContext& context, Findings& out) {
+    Checker k(context, out);
+    k.checkPrimitive(c);
+    return k.counts;
+}
+
+Position positionOf(const Call& c) {
+    Position pos;
+    for (const Param& p : c.params) {
+        if (p.name == "P") return Position{&p, 3};
+        if (p.name == "Pw") pos = Position{&p, 4};
+        if (p.name == "Pz" && !pos.param) pos = Position{&p, 1};
+    }
+    return pos;
+}
+
+std::optional<Finding> missingPosition(const Call& c, const Position& pos) {
+    Findings f;
+    Checker({}, f).needPosition(c, pos);
+    return single(std::move(f));
+}
+
+std::optional<Finding> countsSum(const Call& c, std::size_t countsArg, std::size_t arrayArg, std::string_view countsName,
+                                 std::string_view arrayName) {
+    Findings f;
+    Checker({}, f).sumMatches(c, countsArg, arrayArg, std::string(countsName).c_str(), std::string(arrayName).c_str());
+    return single(std::move(f));
+}
+
+std::optional<Finding> indexRange(const Call& c, std::size_t arg, std::optional<std::size_t> vertices,
+                                  std::size_t& referenced) {
+    Findings f;
+    referenced = Checker({}, f).indices(c, arg, vertices.value_or(0), vertices.has_value());
+    return single(std::move(f));
+}
+
+std::optional<Finding> knotVector(const Call& c, std::size_t arg, std::int32_t n, std::int32_t order, char direction) {
+    Findings f;
+    if (arg < c.args.size()) Checker({}, f).knots(c, arg, n, order, direction);
+    return single(std::move(f));
+}
+
+std::optional<Finding> trimCurveArrays(const Call& c) {
+    Findings f;
+    Checker({}, f).trimCurve(c);
+    return single(std::move(f));
+}
+
+void blobbyCode(const Call& c, std::int32_t leaves, Findings& out) { Checker({}, out).blobbyCode(c, leaves); }
+
+void subdivisionTags(const Call& c, std::size_t perTag, Findings& out) { Checker({}, out).subdivTags(c, perTag); }
+
+void valueCounts(const Call& c, const PrimitiveCounts& counts, std::uint32_t colorSamples, Findings& out) {
+    PrimitiveContext context;
+    context.colorSamples = colorSamples;
+    Checker(context, out).checkCounts(c, counts.counts, counts.vertexOnly);
+}
+
+std::optional<Finding> enumArgument(const Call& c, std::size_t arg, std::span<const std::string_view> allowed,
+                                    bool closed, std::string_view what) {
+    if (arg >= c.args.size() || c.args[arg].strings.empty()) return std::nullopt;
+    const std::string_view v = c.args[arg].strings[0];
+    if (contains(allowed, v)) return std::nullopt;
+    const std::string_view near = closest(allowed, v);
+    if (closed)
+        return Finding{DiagCode::InvalidEnum, at(c.args[arg], c),
+                       q(v) + " is not a valid " + std::string(what) +
+                           (near.empty() ? "; expected one of " + list(allowed) : "; did you mean " + q(near) + "?"),
+                       {}, std::nullopt};
+    if (!near.empty())
+        return Finding{DiagCode::UnknownName, at(c.args[arg], c),
+                       "unknown " + std::string(what) + " " + q(v) + "; did you mean " + q(near) + "?", {}, std::nullopt};
+    return std::nullopt;
+}
+
+namespace {
+/// prman writes `"int[0] name" []` for empty connection lists; accept that form.
+bool emptyArrayDeclaration(const Param& p) {
+    if (p.value.size() != 0) return false;
+    std::string token(p.token);
+    const std::size_t pos = token.find("[0]");
+    if (pos == std::string::npos) return false;
+    token.replace(pos, 3, "[1]");
+    bool malformed = false;
+    return parseInlineDeclaration(token, &malformed).has_value();
+}
+}  // namespace
+
+std::optional<Finding> declarationFinding(const Call& c, std::size_t param) {
+    const Param& p = c.params[param];
+    switch (p.source) {
+    case DeclSource::Malformed: {
+        if (emptyArrayDeclaration(p)) return std::nullopt;
+        std::string why;
+        bool malformed = false;
+        parseInlineDeclaration(p.token, &malformed, &why);
+        return Finding{DiagCode::MalformedDeclaration, at(p, c),
+                       "inline declaration " + q(p.token) + " does not parse" + (why.empty() ? "" : ": " + why), {}, param};
+    }
+    case DeclSource::Unknown:
+        // Primitives need the class and type to count values; shaders, options and
+        // attributes are typed by the shader or the renderer that knows them.
+        if (c.info().category == Category::Geometry)
+            return Finding{DiagCode::UndeclaredParameter, at(p, c),
+                           "parameter " + q(p.token) + " of " + std::string(c.name()) +
+                               " is not declared; Declare it or write an inline declaration",
+                           {}, param};
+        return Finding{DiagCode::ImplicitParameter, at(p, c),
+                       "parameter " + q(p.token) + " of " + std::string(c.name()) +
+                           " is not declared; renderers that do not know it will reject it",
+                       {}, param};
+    case DeclSource::Declared:
+    case DeclSource::Inline:
+    case DeclSource::Predefined: break;
+    }
+    return std::nullopt;
+}
+
+std::optional<Finding> elementTypeFinding(const Call& c, std::size_t param) {
+    const Param& p = c.params[param];
+    const ValueType want = p.spec.valueElement();
+    const Value& v = p.value;
+    std::string got;
+    if (v.type == ValueType::EmptyArray) return std::nullopt;
+    if (want == ValueType::Int && !v.floats.empty()) got = "real numbers";
+    else if (want == ValueType::String && v.isNumeric()) got = "numbers";
+    else if (want != ValueType::String && v.isString()) got = "strings";
+    if (got.empty()) return std::nullopt;
+    return Finding{DiagCode::ParameterType, p.value.range.valid() ? p.value.range : at(p, c),
+                   "parameter " + q(p.name) + " is declared " + q(toString(p.spec)) + " but has " + got, {}, param};
+}
+
+std::optional<Finding> transformFinding(const Call& c) {
+    std::optional<Matrix4> m;
+    switch (c.id) {
+    case RequestId::Transform:
+    case RequestId::ConcatTransform:
+        if (hasFloats(c, 0, 16) && c.args[0].floats.size() >= 16) m = Matrix4::fromFloats(c.args[0].floats.data());
+        break;
+    case RequestId::Scale:
+        if (c.args.size() >= 3) m = Matrix4::scale(fl(c, 0), fl(c, 1), fl(c, 2));
+        break;
+    case RequestId::Skew:
+        if (hasFloats(c, 0, 7)) {
+            const Matrix4 s = Matrix4::skew(fl(c, 0, 0), {fl(c, 0, 1), fl(c, 0, 2), fl(c, 0, 3)}, {fl(c, 0, 4), fl(c, 0, 5), fl(c, 0, 6)});
+            if (fl(c, 0, 0) != 0 && s == Matrix4::identity())
+                return Finding{DiagCode::SingularTransform, at(c.args[0], c),
+                               "Skew angle " + num(fl(c, 0, 0)) +
+                                   " cannot turn the first direction towards the second; the request has no effect",
+                               {}, std::nullopt};
+        }
+        return std::nullopt;
+    default: return std::nullopt;
+    }
+    if (!m || !m->isFinite()) return std::nullopt;   // non-finite is reported on the values
+    if (transformValidity(*m) == TransformValidity::Valid) return std::nullopt;
+    return Finding{DiagCode::SingularTransform, c.args.empty() ? c.range : at(c.args[0], c),
+                   std::string(c.name()) + " is singular: it collapses space to a plane, line or point", {}, std::nullopt};
 }
 
 }  // namespace rib
