@@ -279,8 +279,13 @@ TEST_CASE("a NuPatch whose header claims more control points than it has is skip
     REQUIRE(scenes.size() == 1);
     CHECK(scenes[0].stats.skipped == 1);
     CHECK(messageOf(f, DiagCode::RenderBadCounts) ==
-          "NuPatch: nu x nv = 8192 x 8192 = 67108864 control points needed, \"P\" has 1; skipped");
-    CHECK(f.first(DiagCode::RenderBadCounts)->severity == rib::Severity::Error);
+          "NuPatch: vertex 'P' on NuPatch needs 67108864 × 3 = 201326592 values, has 3; skipped");
+    const rib::Diagnostic* skip = f.first(DiagCode::RenderBadCounts);
+    REQUIRE(skip != nullptr);
+    CHECK(skip->severity == rib::Severity::Error);
+    // The skip names the rule ribcheck reports.
+    REQUIRE(skip->notes.size() == 1);
+    CHECK(skip->notes.front().message.starts_with("[value-count-short] "));
 }
 
 TEST_CASE("NuPatch n + order is computed without overflow", "[render][counts]") {
@@ -288,9 +293,7 @@ TEST_CASE("NuPatch n + order is computed without overflow", "[render][counts]") 
     auto scenes = f.build("WorldBegin\nNuPatch 2147483647 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 "
                           "\"P\" [0 0 0 1 0 0 0 1 0 1 1 0]\nWorldEnd\n");
     REQUIRE(scenes.size() == 1);
-    CHECK(messageOf(f, DiagCode::RenderBadCounts) ==
-          "NuPatch: the knot vectors have 4 and 4 entries, nu + uorder = 2147483649 and nv + vorder = 4 needed; "
-          "skipped");
+    CHECK(messageOf(f, DiagCode::RenderBadCounts) == "NuPatch: u knot vector has 4 values; nu + uorder = 2147483649; skipped");
 }
 
 // The parser accepts only integer and string handles, but any Call source (an importer, a

@@ -138,6 +138,8 @@ public:
     Position position(const Call& c) const;
     bool needPosition(const Call& c, const Position& pos);
     std::size_t indices(const Call& c, std::size_t arg, std::size_t nP, bool havePositions);
+    /// vertex-count-mismatch when a count of argument `arg` is negative.
+    bool nonNegative(const Call& c, std::size_t arg, const char* name);
     bool sumMatches(const Call& c, std::size_t countsArg, std::size_t arrayArg, const char* countsName,
                     const char* arrayName);
     void checkPrimitive(const Call& c);
@@ -235,9 +237,22 @@ std::size_t Checker::indices(const Call& c, std::size_t arg, std::size_t nP, boo
     return n;
 }
 
+bool Checker::nonNegative(const Call& c, std::size_t arg, const char* name) {
+    const auto entries = ints(c, arg);
+    for (std::size_t i = 0; i < entries.size(); ++i)
+        if (entries[i] < 0) {
+            report(DiagCode::VertexCountMismatch, at(c.args[arg], c),
+                   std::string(name) + " entry " + std::to_string(i) + " is " + std::to_string(entries[i]) +
+                       "; a count cannot be negative");
+            return false;
+        }
+    return true;
+}
+
 bool Checker::sumMatches(const Call& c, std::size_t countsArg, std::size_t arrayArg, const char* countsName,
                                  const char* arrayName) {
     if (countsArg >= c.args.size() || arrayArg >= c.args.size()) return false;
+    if (!nonNegative(c, countsArg, countsName)) return false;
     const std::size_t want = sum(ints(c, countsArg)), have = c.args[arrayArg].size();
     if (want == have) return true;
     report(DiagCode::VertexCountMismatch, at(c.args[arrayArg], c),
@@ -263,6 +278,7 @@ void Checker::checkPrimitive(const Call& c) {
         break;
     case RequestId::GeneralPolygon: {
         if (!needPosition(c, pos)) return;
+        if (!c.args.empty() && !nonNegative(c, 0, "nvertices")) return;
         const std::size_t total = sum(ints(c, 0));
         if (total != nP && !c.args.empty())
             report(DiagCode::VertexCountMismatch, at(c.args[0], c),
@@ -727,6 +743,11 @@ std::optional<Finding> single(Findings&& f) {
     return std::move(f.front());
 }
 }  // namespace
+
+std::optional<std::uint32_t> colorSamplesOf(const Call& c) {
+    if (c.args.empty() || c.args[0].size() < 3 || c.args[0].size() % 3 != 0) return std::nullopt;
+    return static_cast<std::uint32_t>(c.args[0].size() / 3);
+}
 
 std::optional<PrimitiveCounts> checkPrimitive(const Call& c, const PrimitiveContext& context, Findings& out) {
     Checker k(context, out);

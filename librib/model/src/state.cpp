@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "rib/model/primitive.hpp"
+
 namespace rib {
 
 std::string_view toString(Orientation o) {
@@ -293,8 +295,8 @@ void GraphicsState::apply(const Call& c) {
         }
         break;
     case RequestId::ColorSamples:
-        if (!c.args.empty() && c.args[0].size() >= 3 && c.args[0].size() % 3 == 0) {
-            m_options.colorSamples = static_cast<std::uint32_t>(c.args[0].size() / 3);
+        if (const std::optional<std::uint32_t> n = colorSamplesOf(c)) {
+            m_options.colorSamples = *n;
             attr().color.assign(m_options.colorSamples, 1.f);
             attr().opacity.assign(m_options.colorSamples, 1.f);
         }

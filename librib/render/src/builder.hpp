@@ -13,15 +13,10 @@
 #include "builder_impl.hpp"
 #include "rib/checked.hpp"
 #include "rib/model/counts.hpp"
+#include "rib/model/primitive.hpp"
 #include "rib/geom/triangulate.hpp"
 
 namespace rib::render::detail {
-
-/// Element counts of each storage class for one primitive (facts §6.2; facevertex is
-/// counted as facevarying). The classification of parameters is model's (countedClass).
-struct ClassCounts {
-    std::size_t uniform = 1, varying = 1, vertex = 1, facevarying = 1;
-};
 
 /// A parametric grid in object space (row-major, u fastest) with its (u, v).
 struct Grid {
@@ -75,6 +70,10 @@ struct Impl {
     bool firstPrimitive = true;
     bool warnedNearSingular = false;
     std::uint64_t frameTriangles = 0;   ///< admitted against BuildOptions::maxFrameTriangles
+    std::uint32_t colorSamples = 3;     ///< ColorSamples' N, for model's value counts
+    /// Parameters of the current primitive that model's rules reject (admitPrimitive): its
+    /// primitive variables are looked up without them.
+    std::vector<bool> ignoredParams;
 
     // Retained geometry and inline archives.
     // A body is shared so that a replay keeps the one it walks alive when the body redefines
@@ -133,6 +132,11 @@ struct Impl {
                   std::span<const std::int32_t> verts);
     static bool convexLoop(const std::vector<Vec3>& p);
     void badCounts(const Call& c, const std::string& why);
+    /// Model's rules of the primitive (rib/model/primitive.hpp), the ones ribcheck reports:
+    /// the class counts to render it with, or nullopt when a rule it breaks skips it
+    /// (render-bad-counts, its notes naming ribcheck's rule ids). A rejected parameter other
+    /// than the position is ignored (render-ignored-parameter, with the rule id).
+    std::optional<ClassCounts> admitPrimitive(const Call& c);
     /// The tessellation budgets, before `triangles` are allocated for the primitive: false
     /// (reported, counted as skipped) when it is over the per-primitive or the frame budget.
     bool admitTriangles(const Call& c, std::uint64_t triangles);

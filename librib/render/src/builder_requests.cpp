@@ -287,6 +287,7 @@ void Impl::request(const Call& c) {
     case RequestId::ColorSamples: {
         auto f = argFloats(c, 0);
         if (f.size() != 9) unsupported(c, "ColorSamples other than 3");
+        if (const std::optional<std::uint32_t> n = colorSamplesOf(c)) colorSamples = *n;   // for model's counts
         return;
     }
     case RequestId::DepthOfField:

@@ -20,6 +20,11 @@ using namespace detail;
 namespace {
 /// A quadric under a projective CTM is tessellated into this many segments in u and in v.
 constexpr int kQuadricMeshSegments = 64;
+
+/// A note naming the rule ribcheck reports for what the renderer skips: "[rule-id] why".
+std::string ruleNote(DiagCode rule, std::string_view why) {
+    return "[" + std::string(diagInfo(rule).id) + "] " + std::string(why);
+}
 }  // namespace
 
 // ---- Camera ---------------------------------------------------------------------------
@@ -310,7 +315,8 @@ bool Impl::allFinite(const Call& c) {
 
 bool Impl::nonFinite(const Call& c, const std::string& where) {
     diags.report(DiagCode::RenderNonFiniteInput, c.range,
-                 "NaN or Inf in " + where + " of " + std::string(c.name()) + "; skipped");
+                 "NaN or Inf in " + where + " of " + std::string(c.name()) + "; skipped",
+                 {DiagnosticNote{SourceRange{}, ruleNote(DiagCode::NonFinite, "a value is NaN or infinite")}});
     ++stats.skipped;
     return false;
 }
@@ -321,6 +327,8 @@ std::optional<PrimVar> Impl::primvar(const Call& c, std::string_view name, std::
                                      const ClassCounts& counts) {
     const Param* p = c.param(name);
     if (!p || p->value.floats.empty()) return std::nullopt;
+    if (const auto i = static_cast<std::size_t>(p - c.params.data()); i < ignoredParams.size() && ignoredParams[i])
+        return std::nullopt;   // reported by admitPrimitive
     // One classification with the validator (model): an undeclared or malformed parameter
     // has no known class, so its values are not used.
     const std::optional<StorageClass> storage = countedClass(*p);
@@ -330,16 +338,9 @@ std::optional<PrimVar> Impl::primvar(const Call& c, std::string_view name, std::
     pv.storage = *storage;
     pv.values = p->value.floats;
     pv.components = components;
-    std::size_t need = 1;
-    switch (pv.storage) {
-    case StorageClass::Constant: need = 1; break;
-    case StorageClass::Uniform: need = counts.uniform; break;
-    case StorageClass::Varying: need = counts.varying; break;
-    case StorageClass::Vertex: need = counts.vertex; break;
-    case StorageClass::FaceVarying:
-    case StorageClass::FaceVertex: need = counts.facevarying; break;
-    }
-    const std::optional<std::uint64_t> needValues = checkedMul(need, components);
+    // The counts are model's (admitPrimitive); `components` is what the renderer reads per
+    // element, which a declaration may not give (a "vertex float st").
+    const std::optional<std::uint64_t> needValues = checkedMul(counts.of(pv.storage), components);
     if (!needValues || pv.values.size() < *needValues) {
         std::ostringstream os;
         os << "\"" << name << "\" has " << pv.values.size() << " values, " << toString(pv.storage) << " needs ";
@@ -380,6 +381,8 @@ void Impl::cornerColors(const Call& c, const ClassCounts& counts, CornerColor& C
 
 void Impl::quadric(const Call& c, QuadricKind kind) {
     if (!geometryWanted() || !allFinite(c)) return;
+    const std::optional<ClassCounts> counts = admitPrimitive(c);
+    if (!counts) return;
     warnIfSingularTransform(c);
     const std::span<const float> a = c.args.empty() ? std::span<const float>{} : c.args[0].floats;
     Quadric q;
@@ -415,10 +418,9 @@ void Impl::quadric(const Call& c, QuadricKind kind) {
         ++stats.skipped;
         return;
     }
-    ClassCounts counts{1, 4, 4, 4};
-    cornerColors(c, counts, q.Cs, q.Os, {0, 1, 2, 3});
+    cornerColors(c, *counts, q.Cs, q.Os, {0, 1, 2, 3});
     q.st = attr.st;
-    if (auto st = primvar(c, "st", 2, counts); st && st->storage != StorageClass::Constant &&
+    if (auto st = primvar(c, "st", 2, *counts); st && st->storage != StorageClass::Constant &&
                                                  st->storage != StorageClass::Uniform)
         for (std::size_t k = 0; k < 8; ++k) q.st[k] = st->values[k];
     if (!admitTriangles(c, ctm.isAffine() ? 1 : 2 * kQuadricMeshSegments * kQuadricMeshSegments)) return;
@@ -473,33 +475,25 @@ void Impl::quadricAsMesh(const Call& c, const Quadric& q) {
 void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::span<const std::int32_t> nverts,
                     std::span<const std::int32_t> verts) {
     if (!geometryWanted() || !allFinite(c)) return;
+    const std::optional<ClassCounts> admitted = admitPrimitive(c);
+    if (!admitted) return;
+    const ClassCounts& counts = *admitted;
     warnIfSingularTransform(c);
     const Param* P = c.param("P");
-    std::size_t nvertex = 0;
     if (!P || P->value.floats.size() < 3) {
-        if (c.param("Pw")) {
+        if (!P) {   // model accepts Pw and Pz
             diags.report(DiagCode::RenderUnsupportedFeature, c.range, "polygons with Pw: only P is supported; skipped");
         } else {
-            diags.report(DiagCode::RenderBadPrimvar, c.range, std::string(c.name()) + " without \"P\"; skipped");
+            diags.report(DiagCode::RenderDegeneratePrimitive, c.range, std::string(c.name()) + " has no vertices; skipped");
         }
         ++stats.skipped;
         return;
     }
-    nvertex = P->value.floats.size() / 3;
-    // Validate the topology.
-    std::size_t sumLoops = 0, sumVerts = 0;
-    for (auto n : nloops) {
+    // Model checked the topology: the counts add up and every index is below the vertex
+    // count (max index + 1, at most the points in "P"; unreferenced ones are not used).
+    const std::size_t nvertex = counts.vertex;
+    for (auto n : nloops)
         if (n < 1) return badCounts(c, "a face has no loop");
-        sumLoops += static_cast<std::size_t>(n);
-    }
-    if (sumLoops != nverts.size()) return badCounts(c, "nloops does not sum to the number of loops");
-    for (auto n : nverts) {
-        if (n < 0) return badCounts(c, "negative vertex count");
-        sumVerts += static_cast<std::size_t>(n);
-    }
-    if (sumVerts != verts.size()) return badCounts(c, "nvertices does not sum to the number of indices");
-    for (auto v : verts)
-        if (v < 0 || static_cast<std::size_t>(v) >= nvertex) return badCounts(c, "vertex index out of range");
     // A face of V vertices in L loops triangulates into at most V + 2 L - 4 triangles.
     std::uint64_t triangles = 0;
     for (std::size_t f = 0, loop = 0; f < nloops.size(); ++f) {
@@ -510,7 +504,6 @@ void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::sp
     }
     if (!admitTriangles(c, triangles)) return;
 
-    ClassCounts counts{nloops.size(), nvertex, nvertex, verts.size()};
     auto Cs = primvar(c, "Cs", 3, counts);
     auto Os = primvar(c, "Os", 3, counts);
     auto N = primvar(c, "N", 3, counts);
@@ -646,6 +639,43 @@ bool Impl::convexLoop(const std::vector<Vec3>& p) {
 void Impl::badCounts(const Call& c, const std::string& why) {
     diags.report(DiagCode::RenderBadCounts, c.range, std::string(c.name()) + ": " + why + "; skipped");
     ++stats.skipped;
+}
+
+std::optional<ClassCounts> Impl::admitPrimitive(const Call& c) {
+    const PrimitiveContext context{attr.ubasis.step, attr.vbasis.step, colorSamples};
+    Findings findings;
+    for (std::size_t i = 0; i < c.params.size(); ++i) {
+        if (auto f = declarationFinding(c, i)) findings.push_back(std::move(*f));
+        else if (auto t = elementTypeFinding(c, i)) findings.push_back(std::move(*t));
+    }
+    const std::optional<PrimitiveCounts> counts = checkPrimitive(c, context, findings);
+    // A rule broken by a parameter other than the position loses that parameter; any other
+    // rule broken (the position, the topology, the arguments) skips the primitive.
+    const Param* position = positionOf(c).param;
+    ignoredParams.assign(c.params.size(), false);
+    std::vector<DiagnosticNote> skip;
+    for (const Finding& f : findings) {
+        if (!f.isError()) continue;
+        if (f.param && &c.params[*f.param] != position) {
+            if (ignoredParams[*f.param]) continue;
+            ignoredParams[*f.param] = true;
+            diags.report(DiagCode::RenderIgnoredParameter, f.range,
+                         std::string(c.name()) + ": parameter \"" + std::string(c.params[*f.param].name) +
+                             "\" is ignored",
+                         {DiagnosticNote{f.range, ruleNote(f.code, f.message)}});
+            continue;
+        }
+        skip.push_back(DiagnosticNote{f.range, ruleNote(f.code, f.message)});
+    }
+    if (!skip.empty() || !counts || counts->vertexOnly) {
+        if (skip.empty()) return std::nullopt;   // not countable without a rule broken: nothing to render
+        const std::string first = skip.front().message.substr(skip.front().message.find("] ") + 2);
+        diags.report(DiagCode::RenderBadCounts, c.range, std::string(c.name()) + ": " + first + "; skipped",
+                     std::move(skip));
+        ++stats.skipped;
+        return std::nullopt;
+    }
+    return counts->counts;
 }
 
 bool Impl::fitsPrimitiveBudget(std::uint64_t triangles) const { return triangles <= opt.maxPrimitiveTriangles; }

@@ -155,6 +155,9 @@ CcMesh subdivideOnce(const CcMesh& m, bool interpolateBoundary) {
 
 void Impl::subdivisionMesh(const Call& c) {
     if (!geometryWanted() || !allFinite(c)) return;
+    const std::optional<ClassCounts> admitted = admitPrimitive(c);   // nvertices, indices, tags, the points
+    if (!admitted) return;
+    const ClassCounts& counts = *admitted;
     warnIfSingularTransform(c);
     const std::string_view scheme = c.args.empty() || c.args[0].strings.empty() ? std::string_view{} : c.args[0].strings[0];
     if (scheme != "catmull-clark")
@@ -163,16 +166,14 @@ void Impl::subdivisionMesh(const Call& c) {
     const auto nverts = c.args.size() > 1 ? c.args[1].ints : std::span<const std::int32_t>{};
     const auto verts = c.args.size() > 2 ? c.args[2].ints : std::span<const std::int32_t>{};
     const Param* P = c.param("P");
-    if (!P || P->value.floats.size() < 3) return badCounts(c, "needs \"P\"");
-    const std::size_t npts = P->value.floats.size() / 3;
-    std::size_t sum = 0;
-    for (auto n : nverts) {
+    if (!P)
+        return note("SubdivisionMesh Pw/Pz", c.range, DiagCode::RenderUnsupportedFeature,
+                    "subdivision meshes with Pw or Pz are not modelled; skipped", "");
+    // Model checked the counts and that every index is below the points in "P"; the mesh
+    // has the referenced ones (max index + 1).
+    const std::size_t npts = counts.vertex;
+    for (auto n : nverts)
         if (n < 3) return badCounts(c, "a face has fewer than 3 vertices");
-        sum += static_cast<std::size_t>(n);
-    }
-    if (sum != verts.size()) return badCounts(c, "nvertices does not sum to the number of indices");
-    for (auto v : verts)
-        if (v < 0 || static_cast<std::size_t>(v) >= npts) return badCounts(c, "vertex index out of range");
     CcMesh m;
     for (std::size_t i = 0; i < npts; ++i)
         m.P.push_back(xformPoint({P->value.floats[i * 3], P->value.floats[i * 3 + 1], P->value.floats[i * 3 + 2]}, ctm));
@@ -181,7 +182,6 @@ void Impl::subdivisionMesh(const Call& c) {
     for (auto v : verts) m.idx.push_back(static_cast<std::uint32_t>(v));
     m.hole.assign(nverts.size(), 0);
     m.cornerSharp.assign(npts, 0);
-    ClassCounts counts{nverts.size(), npts, npts, verts.size()};
     auto Cs = primvar(c, "Cs", 3, counts), Os = primvar(c, "Os", 3, counts);
     Vec3 constCs = attr.color, constOs = attr.opacity;
     if (Cs && Cs->storage == StorageClass::Constant) constCs = pvColor(*Cs, 0);

@@ -152,35 +152,31 @@ static void tessellatePatch(Impl& b, std::span<const float> P, const PatchJob& j
 
 void Impl::patch(const Call& c) {
     if (!geometryWanted() || !allFinite(c)) return;
+    const std::optional<ClassCounts> counts = admitPrimitive(c);   // the type and the points
+    if (!counts) return;
     warnIfSingularTransform(c);
-    const std::string_view type = strOf(c, 0);
-    const bool bicubic = type == "bicubic";
-    if (!bicubic && type != "bilinear") return badCounts(c, "unknown patch type \"" + std::string(type) + "\"");
+    const bool bicubic = strOf(c, 0) == "bicubic";
     const Param* P = c.param("P");
     const std::size_t need = bicubic ? 16 : 4;
-    if (!P || P->value.floats.size() < need * 3) {
-        if (c.param("Pw") || c.param("Pz"))
-            return note("Patch Pw/Pz", c.range, DiagCode::RenderUnsupportedFeature,
-                        "patches with Pw or Pz are not modelled; skipped", "");
-        return badCounts(c, "needs " + std::to_string(need) + " points in \"P\"");
-    }
-    ClassCounts counts{1, 4, need, 4};
+    if (!P || P->value.floats.size() < need * 3)
+        return note("Patch Pw/Pz", c.range, DiagCode::RenderUnsupportedFeature,
+                    "patches with Pw or Pz are not modelled; skipped", "");
     PatchJob job;
     job.bicubic = bicubic;
     for (std::size_t k = 0; k < need; ++k) job.ctl[k] = k;
     job.corner = {0, 1, 2, 3};
     const PatchSegments segments = patchSegments(*this, P->value.floats, job);
     if (!admitTriangles(c, patchTriangles(segments))) return;
-    tessellatePatch(*this, P->value.floats, job, segments, primvar(c, "Cs", 3, counts),
-                    primvar(c, "Os", 3, counts), primvar(c, "st", 2, counts), 0, 1, 0, 1);
+    tessellatePatch(*this, P->value.floats, job, segments, primvar(c, "Cs", 3, *counts),
+                    primvar(c, "Os", 3, *counts), primvar(c, "st", 2, *counts), 0, 1, 0, 1);
 }
 
 void Impl::patchMesh(const Call& c) {
     if (!geometryWanted() || !allFinite(c)) return;
+    const std::optional<ClassCounts> counts = admitPrimitive(c);   // type, wraps, nu and nv, the points
+    if (!counts) return;
     warnIfSingularTransform(c);
-    const std::string_view type = strOf(c, 0);
-    const bool bicubic = type == "bicubic";
-    if (!bicubic && type != "bilinear") return badCounts(c, "unknown patch type \"" + std::string(type) + "\"");
+    const bool bicubic = strOf(c, 0) == "bicubic";
     const int nu = intOf(c, 1), nv = intOf(c, 3);
     const bool uper = strOf(c, 2) == "periodic", vper = strOf(c, 4) == "periodic";
     const Param* P = c.param("P");
@@ -196,17 +192,17 @@ void Impl::patchMesh(const Call& c) {
                                                        Pz->value.floats[static_cast<std::size_t>(j * nu + i)]});
         Pv = heightField;
     }
-    if (nu < 2 || nv < 2 || Pv.size() < npts * 3)
-        return badCounts(c, "\"P\" must have nu x nv points (nu, nv >= 2)");
+    if (Pv.size() < npts * 3)
+        return note("PatchMesh Pw", c.range, DiagCode::RenderUnsupportedFeature,
+                    "patch meshes with Pw are not modelled; skipped", "");
+    if (nu < 2 || nv < 2) return badCounts(c, "nu and nv must be >= 2");   // a periodic bicubic mesh of one row
     const int us = bicubic ? attr.ubasis.step : 1, vs = bicubic ? attr.vbasis.step : 1;
     // The segment rule is model's, shared with the validator (basis-step-mismatch).
     const auto segU = segmentsAlong(nu, bicubic, uper, us), segV = segmentsAlong(nv, bicubic, vper, vs);
     if (!segU || !segV || *segU == 0 || *segV == 0) return badCounts(c, "nu/nv do not fit the basis step");
     const int su = static_cast<int>(*segU), sv = static_cast<int>(*segV);   // <= nu, nv
     const std::size_t varyU = static_cast<std::size_t>(su + (uper ? 0 : 1)), varyV = static_cast<std::size_t>(sv + (vper ? 0 : 1));
-    ClassCounts counts{static_cast<std::size_t>(su) * static_cast<std::size_t>(sv), varyU * varyV,
-                       static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv), varyU * varyV};
-    auto Cs = primvar(c, "Cs", 3, counts), Os = primvar(c, "Os", 3, counts), st = primvar(c, "st", 2, counts);
+    auto Cs = primvar(c, "Cs", 3, *counts), Os = primvar(c, "Os", 3, *counts), st = primvar(c, "st", 2, *counts);
     const std::size_t n = bicubic ? 4 : 2;
     auto jobAt = [&](int pu, int pv) {
         PatchJob job;
@@ -272,29 +268,23 @@ int nurbsBasis(const std::vector<double>& knot, int n, int order, double t, doub
 
 void Impl::nuPatch(const Call& c) {
     if (!geometryWanted() || !allFinite(c)) return;
+    const std::optional<ClassCounts> counts = admitPrimitive(c);   // orders, knots, ranges, the points
+    if (!counts) return;
     warnIfSingularTransform(c);
     const int nu = intOf(c, 0), uorder = intOf(c, 1), nv = intOf(c, 5), vorder = intOf(c, 6);
     const auto uknot = floatsOf(c, 2), vknot = floatsOf(c, 7);
     double umin = floatOf(c, 3), umax = floatOf(c, 4), vmin = floatOf(c, 8), vmax = floatOf(c, 9);
-    if (nu < 1 || nv < 1 || uorder < 1 || vorder < 1 || uorder > 16 || vorder > 16 || nu < uorder || nv < vorder)
-        return badCounts(c, "needs 1 <= order <= min(n, 16) in u and v (nu " + std::to_string(nu) + ", uorder " +
-                                std::to_string(uorder) + ", nv " + std::to_string(nv) + ", vorder " +
-                                std::to_string(vorder) + ")");
-    // Checked: n + order overflows an int for n near 2^31 (the knots need not be present).
-    const std::uint64_t uknots = *checkedAdd(nu, uorder), vknots = *checkedAdd(nv, vorder);   // both >= 1: fit
-    if (uknot.size() != uknots || vknot.size() != vknots)
-        return badCounts(c, "the knot vectors have " + std::to_string(uknot.size()) + " and " +
-                                std::to_string(vknot.size()) + " entries, nu + uorder = " + std::to_string(uknots) +
-                                " and nv + vorder = " + std::to_string(vknots) + " needed");
+    if (uorder > 16 || vorder > 16)
+        return note("NuPatch order > 16", c.range, DiagCode::RenderUnsupportedFeature,
+                    "NuPatch orders above 16 are not modelled; skipped", "");
+    // Model's rules hold (admitPrimitive): n >= order >= 1, n + order knots, and the position
+    // ("P", else "Pw") has nu x nv points; a "Pw" beside "P" is used when it has them too.
     const Param* Pw = c.param("Pw");
     const Param* P = c.param("P");
     const std::uint64_t npts = *checkedMul(nu, nv);   // < 2^62: fits
-    // The control points must be present before anything is sized from nu x nv.
     const bool havePw = Pw && Pw->value.floats.size() / 4 >= npts;
-    if (!havePw && !(P && P->value.floats.size() / 3 >= npts))
-        return badCounts(c, "nu x nv = " + std::to_string(nu) + " x " + std::to_string(nv) + " = " +
-                                std::to_string(npts) + " control points needed, \"" + (Pw ? "Pw" : "P") + "\" has " +
-                                std::to_string(Pw ? Pw->value.floats.size() / 4 : P ? P->value.floats.size() / 3 : 0));
+    if (!havePw && !(P && P->value.floats.size() / 3 >= npts))   // not a float array: nothing sized from it
+        return badCounts(c, "\"P\" has no " + std::to_string(npts) + " control points");
     std::vector<double> hw(npts * 4);
     if (havePw) {
         for (std::size_t i = 0; i < npts * 4; ++i) hw[i] = Pw->value.floats[i];
@@ -361,9 +351,8 @@ void Impl::nuPatch(const Call& c) {
     }
     // Colours: constant/uniform, or the varying values bilinear over the whole patch's corners.
     const std::size_t varyU = static_cast<std::size_t>(nu - uorder) + 2, varyV = static_cast<std::size_t>(nv - vorder) + 2;
-    ClassCounts counts{static_cast<std::size_t>(spansU) * static_cast<std::size_t>(spansV), varyU * varyV, npts, varyU * varyV};
     CornerColor cs, os;
-    cornerColors(c, counts, cs, os, {0, varyU - 1, (varyV - 1) * varyU, varyV * varyU - 1});
+    cornerColors(c, *counts, cs, os, {0, varyU - 1, (varyV - 1) * varyU, varyV * varyU - 1});
     emitGrid(g, cs, os, attr.st);
 }
 
@@ -371,11 +360,15 @@ void Impl::nuPatch(const Call& c) {
 
 void Impl::points(const Call& c) {
     if (!geometryWanted() || !allFinite(c)) return;
+    const std::optional<ClassCounts> admitted = admitPrimitive(c);
+    if (!admitted) return;
+    const ClassCounts& counts = *admitted;
     warnIfSingularTransform(c);
     const Param* P = c.param("P");
-    if (!P || P->value.floats.size() < 3) return badCounts(c, "needs \"P\"");
+    if (!P)
+        return note("Points Pw/Pz", c.range, DiagCode::RenderUnsupportedFeature,
+                    "points with Pw or Pz are not modelled; skipped", "");
     const std::size_t n = P->value.floats.size() / 3;
-    ClassCounts counts{1, n, n, n};
     auto width = primvar(c, "width", 1, counts);
     const Param* cw = c.param("constantwidth");
     const double constantWidth = cw && !cw->value.floats.empty() ? cw->value.floats[0] : 1.0;
@@ -416,9 +409,11 @@ void Impl::points(const Call& c) {
 
 void Impl::curves(const Call& c) {
     if (!geometryWanted() || !allFinite(c)) return;
+    const std::optional<ClassCounts> admitted = admitPrimitive(c);   // type, wrap, nvertices, the points
+    if (!admitted) return;
+    const ClassCounts& counts = *admitted;
     warnIfSingularTransform(c);
     const bool cubic = strOf(c, 0) == "cubic";
-    if (!cubic && strOf(c, 0) != "linear") return badCounts(c, "type must be \"linear\" or \"cubic\"");
     const auto nverts = intsOf(c, 1);
     const bool periodic = strOf(c, 2) == "periodic";
     const Param* P = c.param("P");
@@ -427,18 +422,16 @@ void Impl::curves(const Call& c) {
         if (n < 1) return badCounts(c, "a curve has no vertices");   // how many it needs is segmentsAlong's rule
         total += static_cast<std::size_t>(n);
     }
-    if (!P || P->value.floats.size() < total * 3) return badCounts(c, "\"P\" must have sum(nvertices) points");
+    if (!P || P->value.floats.size() < total * 3)
+        return note("Curves Pw/Pz", c.range, DiagCode::RenderUnsupportedFeature,
+                    "curves with Pw or Pz are not modelled; skipped", "");
     const int vstep = attr.vbasis.step;
     std::vector<int> nseg;
-    std::size_t varyingTotal = 0;
     for (auto n : nverts) {
         const auto segments = segmentsAlong(n, cubic, periodic, vstep);   // model's rule, as the validator's
-        if (!segments || *segments == 0) return badCounts(c, "nvertices does not fit the basis step");
-        const int s = static_cast<int>(*segments);   // <= n
-        nseg.push_back(s);
-        varyingTotal += static_cast<std::size_t>(periodic ? s : s + 1);
+        if (!segments || *segments == 0) return badCounts(c, "a periodic curve of no vertices");
+        nseg.push_back(static_cast<int>(*segments));   // <= n
     }
-    ClassCounts counts{nverts.size(), varyingTotal, total, varyingTotal};
     auto width = primvar(c, "width", 1, counts);
     const Param* cw = c.param("constantwidth");
     const double constantWidth = cw && !cw->value.floats.empty() ? cw->value.floats[0] : 1.0;

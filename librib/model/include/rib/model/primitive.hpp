@@ -41,6 +41,10 @@ struct PrimitiveContext {
     std::uint32_t colorSamples = 3;
 };
 
+/// The N of a ColorSamples request (colours have N components after it), or nullopt when
+/// its arrays are not 3·N values (the request is then ignored).
+std::optional<std::uint32_t> colorSamplesOf(const Call& colorSamples);
+
 /// The element count of each storage class, when the topology gives one.
 struct PrimitiveCounts {
     ClassCounts counts;
