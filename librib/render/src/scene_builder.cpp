@@ -276,14 +276,16 @@ void Impl::warnIfSingularTransform(const Call& c) {
     case TransformValidity::Singular:
         diags.report(DiagCode::RenderSingularTransform, c.range,
                      "the current transformation is singular; " + std::string(c.name()) +
-                         " is rendered as its flattened limit");
+                         " is rendered as its flattened limit",
+                     {DiagnosticNote{SourceRange{}, ruleNote(DiagCode::SingularTransform, "ribcheck's rule for the matrix")}});
         break;
     case TransformValidity::NearlySingular: {
         char ratio[32];
         const auto end = std::to_chars(ratio, ratio + sizeof ratio, conditionRatio(ctm)).ptr;
         diags.report(DiagCode::RenderNearSingularTransform, c.range,
                      "the current transformation is nearly singular (|det| / row norms = " +
-                         std::string(ratio, end) + "); the surface is rendered flattened");
+                         std::string(ratio, end) + "); the surface is rendered flattened",
+                     {DiagnosticNote{SourceRange{}, ruleNote(DiagCode::SingularTransform, "ribcheck's rule for the matrix")}});
         break;
     }
     }
@@ -653,19 +655,20 @@ std::optional<ClassCounts> Impl::admitPrimitive(const Call& c) {
     // rule broken (the position, the topology, the arguments) skips the primitive.
     const Param* position = positionOf(c).param;
     ignoredParams.assign(c.params.size(), false);
+    std::vector<std::vector<DiagnosticNote>> paramRules(c.params.size());
     std::vector<DiagnosticNote> skip;
     for (const Finding& f : findings) {
         if (!f.isError()) continue;
-        if (f.param && &c.params[*f.param] != position) {
-            if (ignoredParams[*f.param]) continue;
-            ignoredParams[*f.param] = true;
-            diags.report(DiagCode::RenderIgnoredParameter, f.range,
-                         std::string(c.name()) + ": parameter \"" + std::string(c.params[*f.param].name) +
-                             "\" is ignored",
-                         {DiagnosticNote{f.range, ruleNote(f.code, f.message)}});
-            continue;
-        }
-        skip.push_back(DiagnosticNote{f.range, ruleNote(f.code, f.message)});
+        DiagnosticNote rule{f.range, ruleNote(f.code, f.message)};
+        if (f.param && &c.params[*f.param] != position) paramRules[*f.param].push_back(std::move(rule));
+        else skip.push_back(std::move(rule));
+    }
+    for (std::size_t i = 0; i < c.params.size(); ++i) {
+        if (paramRules[i].empty()) continue;
+        ignoredParams[i] = true;
+        diags.report(DiagCode::RenderIgnoredParameter, c.range,
+                     std::string(c.name()) + ": parameter \"" + std::string(c.params[i].name) + "\" is ignored",
+                     std::move(paramRules[i]));
     }
     if (!skip.empty() || !counts || counts->vertexOnly) {
         if (skip.empty()) return std::nullopt;   // not countable without a rule broken: nothing to render
