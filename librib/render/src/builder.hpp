@@ -132,6 +132,9 @@ struct Impl {
                   std::span<const std::int32_t> verts);
     static bool convexLoop(const std::vector<Vec3>& p);
     void badCounts(const Call& c, const std::string& why);
+    /// A primitive with nothing to draw that ribcheck's rules let pass (a face of no loop):
+    /// render-degenerate-primitive, a warning.
+    void degenerate(const Call& c, const std::string& why);
     /// Model's rules of the primitive (rib/model/primitive.hpp), the ones ribcheck reports:
     /// the class counts to render it with, or nullopt when a rule it breaks skips it
     /// (render-bad-counts, its notes naming ribcheck's rule ids). A rejected parameter other

@@ -495,7 +495,7 @@ void Impl::polygons(const Call& c, std::span<const std::int32_t> nloops, std::sp
     // count (max index + 1, at most the points in "P"; unreferenced ones are not used).
     const std::size_t nvertex = counts.vertex;
     for (auto n : nloops)
-        if (n < 1) return badCounts(c, "a face has no loop");
+        if (n < 1) return degenerate(c, "a face has no loop");
     // A face of V vertices in L loops triangulates into at most V + 2 L - 4 triangles.
     std::uint64_t triangles = 0;
     for (std::size_t f = 0, loop = 0; f < nloops.size(); ++f) {
@@ -636,6 +636,11 @@ bool Impl::convexLoop(const std::vector<Vec3>& p) {
         if (dot(cross(e1, e2), nrm) < 0) return false;
     }
     return true;
+}
+
+void Impl::degenerate(const Call& c, const std::string& why) {
+    diags.report(DiagCode::RenderDegeneratePrimitive, c.range, std::string(c.name()) + ": " + why + "; skipped");
+    ++stats.skipped;
 }
 
 void Impl::badCounts(const Call& c, const std::string& why) {

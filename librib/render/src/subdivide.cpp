@@ -173,7 +173,7 @@ void Impl::subdivisionMesh(const Call& c) {
     // has the referenced ones (max index + 1).
     const std::size_t npts = counts.vertex;
     for (auto n : nverts)
-        if (n < 3) return badCounts(c, "a face has fewer than 3 vertices");
+        if (n < 3) return degenerate(c, "a face has fewer than 3 vertices");
     CcMesh m;
     for (std::size_t i = 0; i < npts; ++i)
         m.P.push_back(xformPoint({P->value.floats[i * 3], P->value.floats[i * 3 + 1], P->value.floats[i * 3 + 2]}, ctm));

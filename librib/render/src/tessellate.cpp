@@ -195,7 +195,7 @@ void Impl::patchMesh(const Call& c) {
     if (Pv.size() < npts * 3)
         return note("PatchMesh Pw", c.range, DiagCode::RenderUnsupportedFeature,
                     "patch meshes with Pw are not modelled; skipped", "");
-    if (nu < 2 || nv < 2) return badCounts(c, "nu and nv must be >= 2");   // a periodic bicubic mesh of one row
+    if (nu < 2 || nv < 2) return degenerate(c, "a mesh of one row or column");   // periodic bicubic
     const int us = bicubic ? attr.ubasis.step : 1, vs = bicubic ? attr.vbasis.step : 1;
     // The segment rule is model's, shared with the validator (basis-step-mismatch).
     const auto segU = segmentsAlong(nu, bicubic, uper, us), segV = segmentsAlong(nv, bicubic, vper, vs);
@@ -419,7 +419,7 @@ void Impl::curves(const Call& c) {
     const Param* P = c.param("P");
     std::size_t total = 0;
     for (auto n : nverts) {
-        if (n < 1) return badCounts(c, "a curve has no vertices");   // how many it needs is segmentsAlong's rule
+        if (n < 1) return degenerate(c, "a curve has no vertices");   // how many it needs is segmentsAlong's rule
         total += static_cast<std::size_t>(n);
     }
     if (!P || P->value.floats.size() < total * 3)
@@ -429,7 +429,7 @@ void Impl::curves(const Call& c) {
     std::vector<int> nseg;
     for (auto n : nverts) {
         const auto segments = segmentsAlong(n, cubic, periodic, vstep);   // model's rule, as the validator's
-        if (!segments || *segments == 0) return badCounts(c, "a periodic curve of no vertices");
+        if (!segments || *segments == 0) return degenerate(c, "a curve has no segment");
         nseg.push_back(static_cast<int>(*segments));   // <= n
     }
     auto width = primvar(c, "width", 1, counts);
