@@ -234,7 +234,7 @@ std::string messageNumber(double v) {
 // Strings
 
 std::string messageQuoted(std::string_view s) {
-    std::string r;
+    std::string r;   // built by append: GCC 12 warns falsely on "'" + std::string at -O3
     r.reserve(s.size() + 2);
     r += '\'';
     r += s;

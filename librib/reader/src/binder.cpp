@@ -4,19 +4,9 @@
 
 #include <algorithm>
 
-namespace rib::detail {
+#include "rib/spelling.hpp"
 
-namespace {
-/// `'text'` for messages (built by append: GCC 12 warns falsely on "'" + std::string at -O3).
-std::string quoted(std::string_view text) {
-    std::string s;
-    s.reserve(text.size() + 2);
-    s += '\'';
-    s += text;
-    s += '\'';
-    return s;
-}
-}  // namespace
+namespace rib::detail {
 
 void Binder::reset() {
     m_open = false;
@@ -89,7 +79,7 @@ void Binder::add(const Token& t, const Lexer& lexer, FileId file) {
         case TokenKind::Real:
             if (t.overflow && !t.binary)
                 m_report(DiagCode::NumberOutOfRange, t.range(file),
-                         quoted(lexer.text(t)) + " is beyond the range of a 32-bit float");
+                         messageQuoted(lexer.text(t)) + " is beyond the range of a 32-bit float");
             if (m_inArray) {
                 if (m_cur.kind == RawKind::StringArray) {
                     error(DiagCode::MixedArray, t.range(file), "array mixes strings and numbers");
@@ -228,8 +218,8 @@ const char* kindName(ArgKind k) {
 }  // namespace
 
 std::string Binder::expectation(const RequestInfo& info) const {
-    if (info.signature.empty()) return quoted(info.name) + " takes no arguments";
-    return quoted(info.name) + " expects " + std::string(info.signature);
+    if (info.signature.empty()) return messageQuoted(info.name) + " takes no arguments";
+    return messageQuoted(info.name) + " expects " + std::string(info.signature);
 }
 
 Value Binder::scalarValue(const Raw& x, ValueType type) const {
