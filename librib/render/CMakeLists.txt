@@ -11,6 +11,9 @@ librib_add_library(rib_render EXPORT_NAME render
     src/bvh.cpp
     src/scene_builder.cpp
     src/builder_requests.cpp
+    src/builder_geometry.cpp
+    src/builder_lights.cpp
+    src/builder_archives.cpp
     src/tessellate.cpp
     src/subdivide.cpp
     src/trace.cpp

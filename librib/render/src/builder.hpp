@@ -27,6 +27,9 @@ struct Grid {
     std::vector<Vec3> Cs, Os;   ///< optional per-vertex colours (else bilinear corners)
 };
 
+/// A note naming the rule ribcheck reports for what the renderer skips: "[rule-id] why".
+std::string ruleNote(DiagCode rule, std::string_view why);
+
 bool loadTexture(const std::filesystem::path& path, Texture& out, std::string& why);
 
 struct Impl {
