@@ -14,15 +14,10 @@
 #include "deadline.hpp"
 #include "rib/checked.hpp"
 #include "rib/model/counts.hpp"
+#include "rib/model/primitive.hpp"
 #include "rib/geom/triangulate.hpp"
 
 namespace rib::render::detail {
-
-/// Element counts of each storage class for one primitive (facts §6.2; facevertex is
-/// counted as facevarying). The classification of parameters is model's (countedClass).
-struct ClassCounts {
-    std::size_t uniform = 1, varying = 1, vertex = 1, facevarying = 1;
-};
 
 /// A parametric grid in object space (row-major, u fastest) with its (u, v).
 struct Grid {
@@ -31,6 +26,9 @@ struct Grid {
     std::vector<std::array<double, 2>> uv;
     std::vector<Vec3> Cs, Os;   ///< optional per-vertex colours (else bilinear corners)
 };
+
+/// A note naming the rule ribcheck reports for what the renderer skips: "[rule-id] why".
+std::string ruleNote(DiagCode rule, std::string_view why);
 
 bool loadTexture(const std::filesystem::path& path, Texture& out, std::string& why);
 
@@ -76,6 +74,10 @@ struct Impl {
     bool firstPrimitive = true;
     bool warnedNearSingular = false;
     std::uint64_t frameTriangles = 0;   ///< admitted against BuildOptions::maxFrameTriangles
+    std::uint32_t colorSamples = 3;     ///< ColorSamples' N, for model's value counts
+    /// Parameters of the current primitive that model's rules reject (admitPrimitive): its
+    /// primitive variables are looked up without them.
+    std::vector<bool> ignoredParams;
 
     // Retained geometry and inline archives.
     // A body is shared so that a replay keeps the one it walks alive when the body redefines
@@ -142,6 +144,14 @@ struct Impl {
                   std::span<const std::int32_t> verts);
     static bool convexLoop(const std::vector<Vec3>& p);
     void badCounts(const Call& c, const std::string& why);
+    /// A primitive with nothing to draw that ribcheck's rules let pass (a face of no loop):
+    /// render-degenerate-primitive, a warning.
+    void degenerate(const Call& c, const std::string& why);
+    /// Model's rules of the primitive (rib/model/primitive.hpp), the ones ribcheck reports:
+    /// the class counts to render it with, or nullopt when a rule it breaks skips it
+    /// (render-bad-counts, its notes naming ribcheck's rule ids). A rejected parameter other
+    /// than the position is ignored (render-ignored-parameter, with the rule id).
+    std::optional<ClassCounts> admitPrimitive(const Call& c);
     /// The tessellation budgets, before `triangles` are allocated for the primitive: false
     /// (reported, counted as skipped) when it is over the per-primitive or the frame budget.
     bool admitTriangles(const Call& c, std::uint64_t triangles);

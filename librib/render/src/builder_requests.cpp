@@ -288,6 +288,7 @@ void Impl::request(const Call& c) {
     case RequestId::ColorSamples: {
         auto f = argFloats(c, 0);
         if (f.size() != 9) unsupported(c, "ColorSamples other than 3");
+        if (const std::optional<std::uint32_t> n = colorSamplesOf(c)) colorSamples = *n;   // for model's counts
         return;
     }
     case RequestId::DepthOfField:
@@ -478,53 +479,6 @@ void Impl::request(const Call& c) {
     if (c.id == RequestId::Bxdf || c.id == RequestId::Pattern || c.id == RequestId::Displace)
         what = std::string(c.name()) + " \"" + std::string(argString(c, 0)) + "\"";
     unsupported(c, what);
-}
-
-// Objects and inline archives that instance each other can multiply the work of a small
-// file without bound (30 objects each instancing the previous twice replay 2^30 calls), so
-// every replayed call counts against one budget, whatever replays it.
-void Impl::replay(std::shared_ptr<const StoredBody> body, const Call& from) {
-    if (replayDepth > 32) return;
-    if (replayedRequests > opt.maxReplayedRequests) return;   // reported when it was exceeded
-    ++replayDepth;
-    for (const auto& sc : *body) {
-        if (++replayedRequests > opt.maxReplayedRequests) {
-            if (replayedRequests == opt.maxReplayedRequests + 1)   // once; enclosing replays stop silently
-                diags.report(DiagCode::ArchiveBudget, from.range,
-                             "replay budget exceeded: more than " + std::to_string(opt.maxReplayedRequests) +
-                                 " requests replayed from objects and inline archives; raise it with "
-                                 "--max-replayed-requests (BuildOptions::maxReplayedRequests)");
-            break;
-        }
-        request(sc->call());
-    }
-    --replayDepth;
-}
-
-void Impl::readArchive(const Call& c, std::string_view name) {
-    if (auto it = inlineArchives.find(std::string(name)); it != inlineArchives.end()) {
-        replay(it->second, c);
-        return;
-    }
-    if (!opt.loadArchive) {
-        note("ReadArchive", c.range, DiagCode::RenderUnsupportedRequest,
-             "ReadArchive without an archive loader; ignored", "");
-        return;
-    }
-    if (archiveDepth > 64) {
-        diags.report(DiagCode::RenderArchiveNotFound, c.range, "archives nested deeper than 64; not read");
-        return;
-    }
-    ++archiveDepth;
-    RequestHandler* self = nullptr;
-    struct Forward final : RequestHandler {
-        Impl* impl;
-        explicit Forward(Impl* i) : impl(i) {}
-        void request(const Call& call) override { impl->request(call); }
-    } forward(this);
-    self = &forward;
-    opt.loadArchive(name, c.range, *self);
-    --archiveDepth;
 }
 
 }  // namespace rib::render::detail
