@@ -52,6 +52,8 @@ for t in "${targets[@]}"; do
   rc=$?
   statistic() { awk -v key="stat::$1:" '$1 == key { v = $2 } END { print v }' "$work/log.txt"; }
   execs=$(statistic number_of_executed_units)
+  # Fork mode prints no final statistics: its progress lines start with the executions so far.
+  [[ -n $execs ]] || execs=$(grep -o '^#[0-9]*: cov' "$work/log.txt" | tail -1 | tr -dc '0-9')
   speed=$(statistic average_exec_per_sec)
   cpu=$(awk '{ printf "%.1f", $1 + $2 }' "$work/cpu.txt")
   cpuspeed=$(awk -v n="${execs:-0}" '{ c = $1 + $2; if (c > 0) printf "%d", n / c; else print "?" }' "$work/cpu.txt")

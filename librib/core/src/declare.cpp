@@ -48,13 +48,13 @@ constexpr Predef kPredefined[] = {
     {"flatness", "uniform float"}, {"offset", "uniform float"},
 };
 
+// Built once per process. A DeclarationTable holds only what was Declare'd and looks here for
+// the rest, so a parse copies nothing (copying these ~70 entries was 5% of a small parse).
 struct PredefTable {
-    std::unordered_map<std::string_view, TypeSpec> specs;
+    std::unordered_map<std::string_view, DeclarationTable::Entry> entries;
     PredefTable() {
-        for (const Predef& p : kPredefined) {
-            auto spec = parseTypeSpec(p.decl);
-            specs.emplace(p.name, *spec);
-        }
+        for (const Predef& p : kPredefined)
+            entries.emplace(p.name, DeclarationTable::Entry{*parseTypeSpec(p.decl), DeclSource::Predefined, {}});
     }
 };
 
@@ -63,17 +63,19 @@ const PredefTable& predefTable() {
     return t;
 }
 
-}  // namespace
-
-DeclarationTable::DeclarationTable() {
-    for (const auto& [name, spec] : predefTable().specs)
-        m_entries.emplace(std::string(name), Entry{spec, DeclSource::Predefined, {}});
+const DeclarationTable::Entry* predefinedEntry(std::string_view name) {
+    const auto& entries = predefTable().entries;
+    auto it = entries.find(name);
+    return it == entries.end() ? nullptr : &it->second;
 }
 
+}  // namespace
+
+DeclarationTable::DeclarationTable() { (void)predefTable(); }   // built before the first parse, not during one
+
 const TypeSpec* DeclarationTable::predefined(std::string_view name) {
-    const auto& specs = predefTable().specs;
-    auto it = specs.find(name);
-    return it == specs.end() ? nullptr : &it->second;
+    const Entry* e = predefinedEntry(name);
+    return e ? &e->spec : nullptr;
 }
 
 std::optional<DeclarationTable::Entry> DeclarationTable::declare(std::string_view name,
@@ -82,7 +84,8 @@ std::optional<DeclarationTable::Entry> DeclarationTable::declare(std::string_vie
     auto it = m_entries.find(name);
     if (it == m_entries.end()) {
         m_entries.emplace(std::string(name), Entry{spec, DeclSource::Declared, where});
-        return std::nullopt;
+        const Entry* pre = predefinedEntry(name);
+        return pre ? std::optional<Entry>(*pre) : std::nullopt;
     }
     Entry previous = it->second;
     it->second = Entry{spec, DeclSource::Declared, where};
@@ -90,8 +93,9 @@ std::optional<DeclarationTable::Entry> DeclarationTable::declare(std::string_vie
 }
 
 const DeclarationTable::Entry* DeclarationTable::find(std::string_view name) const {
-    auto it = m_entries.find(name);
-    return it == m_entries.end() ? nullptr : &it->second;
+    if (!m_entries.empty())
+        if (auto it = m_entries.find(name); it != m_entries.end()) return &it->second;
+    return predefinedEntry(name);
 }
 
 void DeclarationTable::resolve(std::string_view token, Param& param) const {

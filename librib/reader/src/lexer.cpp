@@ -98,8 +98,14 @@ inline float floatFromBE(const char* p) {
 }  // namespace
 
 Lexer::Lexer(SourceStream& stream, FileId file, LexOptions options)
-    : m_stream(stream), m_file(file), m_options(options), m_requests(256) {
+    : m_stream(stream), m_file(file), m_options(options) {
     syncWindow();
+}
+
+const std::string* Lexer::definedString(unsigned slot) const {
+    const unsigned page = slot >> 8;
+    if (page >= m_stringPages.size() || !m_stringPages[page] || !m_stringPages[page]->defined[slot & 255]) return nullptr;
+    return &m_stringPages[page]->text[slot & 255];
 }
 
 void Lexer::syncWindow() {
@@ -1335,7 +1341,7 @@ Lexer::Scan Lexer::scanBinary(const char* p, const char* end, Token& t) {
         if (!need(2)) return truncated();
         const unsigned rc = static_cast<unsigned char>(p[1]);
         t.end = m_pos + 2;
-        if (!m_requests[rc].defined) {
+        if (m_requests.empty() || !m_requests[rc].defined) {
             t.kind = TokenKind::Invalid;
             t.error = DiagCode::BinaryUndefinedRequest;
             t.errorDetail = rc;
@@ -1386,6 +1392,7 @@ Lexer::Scan Lexer::scanBinary(const char* p, const char* end, Token& t) {
                 t.error = DiagCode::BinaryBadDefinition;
                 return Scan::Done;
             }
+            if (m_requests.empty()) m_requests.resize(256);
             RequestCode& rc = m_requests[slot];
             rc.defined = true;
             const RequestInfo* info = findRequest(value);
@@ -1393,12 +1400,11 @@ Lexer::Scan Lexer::scanBinary(const char* p, const char* end, Token& t) {
             if (info) rc.id = info->id;
             rc.name = std::move(value);
         } else {
-            if (slot >= m_strings.size()) {
-                m_strings.resize(slot + 1);
-                m_stringDefined.resize(slot + 1);
-            }
-            m_strings[slot] = std::move(value);
-            m_stringDefined[slot] = true;
+            const unsigned page = slot >> 8;
+            if (page >= m_stringPages.size()) m_stringPages.resize(page + 1);
+            if (!m_stringPages[page]) m_stringPages[page] = std::make_unique<StringPage>();
+            m_stringPages[page]->text[slot & 255] = std::move(value);
+            m_stringPages[page]->defined[slot & 255] = true;
         }
         return Scan::Skip;
     }
@@ -1407,7 +1413,8 @@ Lexer::Scan Lexer::scanBinary(const char* p, const char* end, Token& t) {
         if (!need(1 + w)) return truncated();
         const unsigned slot = static_cast<unsigned>(readBE(p + 1, w));
         t.end = m_pos + 1 + w;
-        if (slot >= m_strings.size() || !m_stringDefined[slot]) {
+        const std::string* defined = definedString(slot);
+        if (!defined) {
             t.kind = TokenKind::Invalid;
             t.error = DiagCode::BinaryUndefinedString;
             t.errorDetail = slot;
@@ -1416,8 +1423,8 @@ Lexer::Scan Lexer::scanBinary(const char* p, const char* end, Token& t) {
         t.kind = TokenKind::String;
         t.store = StringStore::Scratch;
         t.valueBegin = m_scratch.size();
-        t.valueSize = static_cast<std::uint32_t>(m_strings[slot].size());
-        m_scratch += m_strings[slot];
+        t.valueSize = static_cast<std::uint32_t>(defined->size());
+        m_scratch += *defined;
         return Scan::Done;
     }
     // 0247-0307, 0321-0377: reserved.
@@ -1474,11 +1481,12 @@ Lexer::Scan Lexer::scanBinaryStringOperand(const char*& p, const char* end, std:
         if (avail < 1 + w) return truncated();
         const unsigned slot = static_cast<unsigned>(readBE(q + 1, w));
         p = q + 1 + w;
-        if (slot >= m_strings.size() || !m_stringDefined[slot]) {
+        const std::string* defined = definedString(slot);
+        if (!defined) {
             t.error = DiagCode::BinaryBadDefinition;
             return Scan::Done;
         }
-        out = m_strings[slot];
+        out = *defined;
         return Scan::Skip;
     }
     if (c == '"') {

@@ -10,6 +10,7 @@
 // diagnostic code, and the caller (parser or document builder) decides whether to report it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <type_traits>
@@ -227,9 +228,15 @@ private:
         RequestId id{};
         std::string name;
     };
-    std::vector<RequestCode> m_requests;     // 256
-    std::vector<std::string> m_strings;      // by token number
-    std::vector<bool> m_stringDefined;
+    std::vector<RequestCode> m_requests;     // 256 from the first 0314 on (none for ASCII input)
+    // 0315/0316 strings by token number (at most 65535), in pages of 256 made as they are
+    // used: one high number used to make 65536 strings (2 MiB) for a few-byte input.
+    struct StringPage {
+        std::array<std::string, 256> text;
+        std::array<bool, 256> defined{};
+    };
+    std::vector<std::unique_ptr<StringPage>> m_stringPages;
+    const std::string* definedString(unsigned slot) const;
 };
 
 }  // namespace rib
