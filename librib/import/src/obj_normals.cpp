@@ -4,6 +4,7 @@
 
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <unordered_map>
@@ -29,6 +30,17 @@ OpenMesh::Vec3f faceNormal(std::span<const float> P, std::span<const std::int32_
     }
     float l = n.norm();
     return l > 0 ? n / l : n;
+}
+bool repeatsAVertex(std::span<const std::int32_t> face) {
+    if (face.size() <= 16) {   // the usual face: pairwise, no allocation
+        for (std::size_t i = 0; i < face.size(); ++i)
+            for (std::size_t j = i + 1; j < face.size(); ++j)
+                if (face[i] == face[j]) return true;
+        return false;
+    }
+    std::vector<std::int32_t> sorted(face.begin(), face.end());
+    std::sort(sorted.begin(), sorted.end());
+    return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 }  // namespace
 
@@ -65,6 +77,10 @@ void smoothingGroupNormals(std::span<const float> P, std::span<const std::int32_
         for (std::size_t k = 0; k < faces.size(); ++k) {
             std::size_t f = faces[k];
             auto face = verts.subspan(start[f], static_cast<std::size_t>(nverts[f]));
+            // A face that names one vertex twice (f 2 2 5) is never given to OpenMesh: its
+            // add_face does not refuse it but fails an assertion (an abort in Debian's
+            // build) relinking the loop edge. Its corners keep the face normal below.
+            if (repeatsAVertex(face)) continue;
             std::vector<Mesh::VertexHandle> vh;
             for (auto v : face) {
                 auto it = handles.find(v);
@@ -74,8 +90,8 @@ void smoothingGroupNormals(std::span<const float> P, std::span<const std::int32_
                 }
                 vh.push_back(it->second);
             }
-            // add_face refuses faces that would make the mesh non-manifold (and repeated
-            // vertices); those corners keep the face normal below.
+            // add_face refuses faces that would make the mesh non-manifold; those corners
+            // keep the face normal below.
             fh[k] = mesh.add_face(vh);
         }
         mesh.update_face_normals();
