@@ -7,6 +7,8 @@
 #include <iostream>
 #include <string>
 
+#include <zlib.h>
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -15,6 +17,13 @@ bool write(const fs::path& p, const std::string& text) {
     std::ofstream out(p, std::ios::binary);
     out << text;
     return static_cast<bool>(out);
+}
+
+bool writeGzip(const fs::path& p, const std::string& text) {
+    gzFile out = gzopen(p.c_str(), "wb");
+    if (!out) return false;
+    const bool ok = gzwrite(out, text.data(), static_cast<unsigned>(text.size())) == static_cast<int>(text.size());
+    return gzclose(out) == Z_OK && ok;
 }
 
 std::string repeat(const std::string& s, std::size_t n) {
@@ -65,6 +74,14 @@ int main(int argc, char** argv) {
     }
     ok &= write(dir / "fanout" / "f40.rib", "Sphere 1 -1 1 360\n");
     ok &= write(dir / "gen_archive_fanout.rib", "WorldBegin\nReadArchive \"fanout/f0.rib\"\nWorldEnd\n");
+    // 70 gzip archives, each reading the next (deeper than the archive depth budget, 64): a
+    // gzip stream's size is unknown, and each used to reserve a 64 MiB window, 4 GiB together.
+    fs::create_directories(dir / "gzchain", ec);
+    for (int i = 0; i < 70; ++i)
+        ok &= writeGzip(dir / "gzchain" / ("g" + std::to_string(i) + ".rib.gz"),
+                        "AttributeBegin\nReadArchive \"g" + std::to_string(i + 1) + ".rib.gz\"\nAttributeEnd\n");
+    ok &= writeGzip(dir / "gzchain" / "g70.rib.gz", "Sphere 1 -1 1 360\n");
+    ok &= write(dir / "gen_gzip_archive_chain.rib", "WorldBegin\nReadArchive \"gzchain/g0.rib.gz\"\nWorldEnd\n");
     if (!ok) {
         std::cerr << "hostile_generate: cannot write into " << dir.string() << "\n";
         return 2;

@@ -6,6 +6,8 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
   add_executable(hostile_generate ${CMAKE_CURRENT_LIST_DIR}/generate.cpp)
   target_compile_features(hostile_generate PRIVATE cxx_std_20)
   target_compile_options(hostile_generate PRIVATE ${LIBRIB_WARNING_FLAGS})
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(hostile_generate PRIVATE ZLIB::ZLIB)
   set(_hostile_dir ${CMAKE_CURRENT_BINARY_DIR}/hostile)
   # ASan reserves terabytes of address space: there, memory is bounded by ASan, not ulimit -v,
   # and the tools run several times slower, so the time limit that the plain build checks
@@ -39,7 +41,7 @@ if(TARGET ribcheck AND TARGET ribfmt AND TARGET ribconv)
 
   # The inputs hostile_generate writes (generate.cpp).
   set(_hostile_generated gen_nested_attributes_1e6.rib gen_nested_transforms_unclosed_1e6.rib
-    gen_long_line_10mb.rib gen_archive_fanout.rib gen_many_parameters.rib)
+    gen_long_line_10mb.rib gen_archive_fanout.rib gen_many_parameters.rib gen_gzip_archive_chain.rib)
   file(GLOB _hostile_committed CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/corpus/hostile/*)
   set(_hostile_inputs ${_hostile_committed})
   foreach(_g IN LISTS _hostile_generated)

@@ -59,6 +59,17 @@ constexpr std::uint64_t kReleaseStep = std::uint64_t{16} << 20;  // madvise ever
 // The smallest window and read: what a small input gets instead of the reservations above.
 constexpr std::size_t kSmallWindow = std::size_t{4} << 10;
 
+// Streams alive on this thread. An archive's stream lives while the archives it reads are
+// parsed, so the d-th nested one starts with at most kWindowReserve / 2^d: a chain of
+// archives of unknown size (gzip, pipes) reserves at most 2 x kWindowReserve in all, where
+// each used to reserve 64 MiB (64 nested gzip archives, 4 GiB). A window still grows when
+// one request does not fit.
+thread_local unsigned t_liveStreams = 0;
+
+std::size_t nestedWindowCap() {
+    return std::max(kSmallWindow, kWindowReserve >> std::min(t_liveStreams, 16u));
+}
+
 bool isGzipMagic(const unsigned char* p, std::size_t n) {
     return n >= 2 && p[0] == 0x1F && p[1] == 0x8B;
 }
@@ -214,11 +225,13 @@ public:
                          std::uint64_t reserve = kWindowReserve)
         : m_entry(entry), m_input(std::move(input)) {
         m_entry.activeOwner = this;
-        const auto window = static_cast<std::size_t>(std::min<std::uint64_t>(reserve, kWindowReserve));
+        const auto window = static_cast<std::size_t>(std::min<std::uint64_t>(reserve, nestedWindowCap()));
+        ++t_liveStreams;
         m_buf.grow(window + std::min(kReadChunk, std::max(window, kSmallWindow)), 0);
         fill(0);
     }
     ~SourceStreamRegistry() override {
+        if (t_liveStreams > 0) --t_liveStreams;
         if (m_zInit) inflateEnd(&m_z);
         if (m_entry.activeOwner == this) {
             m_entry.activeOwner = nullptr;
