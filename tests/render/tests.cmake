@@ -53,6 +53,16 @@ if(TARGET ribrender AND TARGET render_tests)
   add_test(NAME "ribrender: --max-seconds hit while rendering writes no image, exit code 1"
            COMMAND sh -c "rm -f \"$1\"; printf 'Format 2048 2048 1\\nPixelSamples 16 16\\nWorldBegin\\nTranslate 0 0 5\\nSphere 1 -1 1 360\\nWorldEnd\\n' | \"$0\" -q --threads 1 --max-seconds 0.5 -o \"$1\" - 2>\"$1.log\"; test $? -eq 1 && test ! -e \"$1\" && grep -q 'frame 0 ran past the time budget of 0.[0-9]* s (raise it with ribrender --max-seconds' \"$1.log\""
                    ${_rr} ${CMAKE_CURRENT_BINARY_DIR}/ribrender_time_render.png)
+  # Textures pass the archive policy's checks: a FIFO named by its absolute path is refused, not
+  # opened (that blocked the render for good), and --archive-root confines them like archives.
+  add_test(NAME "ribrender: a texture that is a FIFO is refused, not opened"
+           COMMAND sh -c "d=\"$1\"; rm -rf \"$d\"; mkdir -p \"$d\" && mkfifo \"$d/tex.png\" && printf 'Format 4 4 1\\nWorldBegin\\nSurface \"paintedplastic\" \"texturename\" \"%s\"\\nPolygon \"P\" [-1 -1 5 1 -1 5 1 1 5 -1 1 5]\\nWorldEnd\\n' \"$d/tex.png\" > \"$d/s.rib\" && timeout 20 \"$0\" -q -o \"$d/o.png\" \"$d/s.rib\" 2>\"$d/log\"; test $? -eq 1 && grep -q 'is not read: it is a FIFO, not a regular file \\[archive-not-regular\\]' \"$d/log\""
+                   ${_rr} ${CMAKE_CURRENT_BINARY_DIR}/ribrender_texture_fifo)
+  add_test(NAME "ribrender: a texture outside --archive-root is refused"
+           COMMAND sh -c "d=\"$1\"; rm -rf \"$d\"; mkdir -p \"$d/root\" && printf 'not read' > \"$d/outside.png\" && printf 'Format 4 4 1\\nWorldBegin\\nSurface \"paintedplastic\" \"texturename\" \"../outside.png\"\\nPolygon \"P\" [-1 -1 5 1 -1 5 1 1 5 -1 1 5]\\nWorldEnd\\n' > \"$d/root/s.rib\" && \"$0\" -q --archive-root \"$d/root\" -o \"$d/o.png\" \"$d/root/s.rib\" 2>\"$d/log\"; test $? -eq 1 && grep -q 'outside the archive root.*\\[archive-outside-root\\]' \"$d/log\""
+                   ${_rr} ${CMAKE_CURRENT_BINARY_DIR}/ribrender_texture_root)
+  set_tests_properties("ribrender: a texture that is a FIFO is refused, not opened"
+                       "ribrender: a texture outside --archive-root is refused" PROPERTIES TIMEOUT 30)
   set_tests_properties("ribrender: --max-seconds hit while building drops the frame, exit code 1 and no image"
                        "ribrender: --max-seconds hit while rendering writes no image, exit code 1"
                        PROPERTIES TIMEOUT 30)

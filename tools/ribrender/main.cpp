@@ -321,16 +321,30 @@ int main(int argc, char** argv) {
         session.leave();
         return true;
     };
+    // Textures are named by the input, so they are opened under the archive policy's checks
+    // (ArchiveSearch::at): regular files only (a FIFO would block the render, a device never
+    // end) and nothing outside --archive-root. A refused candidate is reported once per name
+    // and skipped; the builder then reports the texture as not found.
+    std::set<std::string> refusedTextures;
     build.resolveTexture = [&](std::string_view name) -> std::optional<std::filesystem::path> {
         const std::filesystem::path n{std::string(name)};
-        if (n.is_absolute()) return std::filesystem::exists(n) ? std::optional(n) : std::nullopt;
-        std::vector<std::filesystem::path> dirs{inputDir};
-        for (const auto& t : texturePaths) dirs.emplace_back(t == "." ? inputDir : std::filesystem::path(t));
-        for (const auto& i : includes) dirs.emplace_back(i);
-        for (const auto& d : dirs) {
+        std::vector<std::filesystem::path> candidates;
+        if (n.is_absolute()) {
+            candidates.push_back(n);
+        } else {
+            std::vector<std::filesystem::path> dirs{inputDir};
+            for (const auto& t : texturePaths) dirs.emplace_back(t == "." ? inputDir : std::filesystem::path(t));
+            for (const auto& i : includes) dirs.emplace_back(i);
+            for (const auto& d : dirs) candidates.push_back((d.is_relative() ? inputDir / d : d) / n);
+        }
+        for (const auto& p : candidates) {
+            const ArchiveSearch::Location at = search.at(p);
+            if (at.status == ArchiveSearch::Status::Found) return at.path;
             std::error_code ec;
-            const auto p = (d.is_relative() ? inputDir / d : d) / n;
-            if (std::filesystem::is_regular_file(p, ec)) return p;
+            if (at.status == ArchiveSearch::Status::Refused && !std::filesystem::is_directory(p, ec) &&
+                refusedTextures.insert(p.string()).second)
+                diags.report(at.refusal, SourceRange{},
+                             "texture '" + p.string() + "' is not read: " + at.reason);
         }
         return std::nullopt;
     };
