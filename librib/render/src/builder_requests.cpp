@@ -160,9 +160,12 @@ void Impl::request(const Call& c) {
             diags.report(DiagCode::RenderUnknownObject, c.range, "ObjectInstance: no object with handle " + key);
             return;
         }
-        stack.push_back({true, attr, ctm});
+        // Saved in place (an instance of an instance of ... copies the state at each level,
+        // millions of times for a fan-out within the replay budget): one copy in, one move out.
+        Saved& saved = stack.emplace_back();
+        saved.attributes = true, saved.attr = attr, saved.ctm = ctm;
         replay(it->second, c);
-        attr = stack.back().attr, ctm = stack.back().ctm, stack.pop_back();
+        attr = std::move(stack.back().attr), ctm = stack.back().ctm, stack.pop_back();
         return;
     }
     case RequestId::MotionBegin:

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <deque>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -87,7 +88,7 @@ struct SceneData {
     std::vector<Material> materials;
     std::vector<Light> lights;
     std::vector<Texture> textures;
-    std::vector<Quadric> quadrics;
+    std::deque<Quadric> quadrics;   // grows without moving: a frame may hold 800,000 (about 600 bytes each)
     std::vector<Mesh> meshes;
     Bvh bvh;
 };
