@@ -162,10 +162,17 @@ void Impl::request(const Call& c) {
         }
         // Saved in place (an instance of an instance of ... copies the state at each level,
         // millions of times for a fan-out within the replay budget): one copy in, one move out.
+        const std::size_t depth = stack.size();
         Saved& saved = stack.emplace_back();
         saved.attributes = true, saved.attr = attr, saved.ctm = ctm;
         replay(it->second, c);
-        attr = std::move(stack.back().attr), ctm = stack.back().ctm, stack.pop_back();
+        // The body may end more blocks than it begins (an AttributeEnd of its own): then the
+        // frame saved here is gone already (its state restored by that End), and the stack
+        // is not touched (it was read past its end: found by fuzz_render).
+        if (stack.size() > depth) {
+            attr = std::move(stack[depth].attr), ctm = stack[depth].ctm;
+            stack.erase(stack.begin() + static_cast<std::ptrdiff_t>(depth), stack.end());
+        }
         return;
     }
     case RequestId::MotionBegin:
