@@ -13,6 +13,8 @@ add_subdirectory(reader)   # librib::reader ASCII/binary lexer, parser, lossless
 add_subdirectory(model)    # librib::model  graphics state, matrix and vector type, transform validity
 add_subdirectory(check)    # librib::check  the validator (ribcheck's rules)
 add_subdirectory(write)    # librib::write  ASCII/binary encoders, formatter
+add_subdirectory(api)      # librib::api    typed C++ API generated from requests.def, typed reading
+add_subdirectory(ri)       # librib::ri     RIB output for programs, the RenderMan C binding <ri.h>
 if(LIBRIB_BUILD_IMPORT OR LIBRIB_BUILD_RENDER)
   add_subdirectory(geom)   # librib::geom   polygon triangulation (CGAL lives here only)
 endif()

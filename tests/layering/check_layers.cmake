@@ -2,7 +2,7 @@
 # Checks the layer table of docs/architecture.md, the one description of librib's layers.
 #
 #   cmake -DMODE=graph    -DDOC=<architecture.md> -DGRAPH=<graph.cmake> -P check_layers.cmake
-#   cmake -DMODE=includes -DDOC=<architecture.md> -DSOURCE_DIR=<dir with librib/> -P check_layers.cmake
+#   cmake -DMODE=includes -DDOC=<architecture.md> -DSOURCE_DIR=<dir with librib/> [-DBINARY_DIR=<build>] -P check_layers.cmake
 #
 # graph: every layer target of the build (GRAPH, written at configure time from the targets'
 #   link properties) has a row, and its public and private dependencies are exactly the
@@ -82,6 +82,15 @@ elseif(MODE STREQUAL "includes")
       string(MAKE_C_IDENTIFIER "${h}" key)
       set(OWNER_${key} ${layer})
     endforeach()
+    # Headers a layer generates at build time: <BINARY_DIR>/librib/<layer>/generated/rib/...
+    if(BINARY_DIR)
+      file(GLOB_RECURSE headers RELATIVE "${BINARY_DIR}/librib/${layer}/generated"
+           "${BINARY_DIR}/librib/${layer}/generated/rib/*")
+      foreach(h IN LISTS headers)
+        string(MAKE_C_IDENTIFIER "${h}" key)
+        set(OWNER_${key} ${layer})
+      endforeach()
+    endif()
   endforeach()
   foreach(layer IN LISTS DOC_LAYERS)
     # The layers it may use: itself and the closure of its dependencies in the table.

@@ -60,7 +60,8 @@ add_test(NAME "layering: docs/architecture.md's layer table is the build's link 
          COMMAND ${CMAKE_COMMAND} -DMODE=graph -DDOC=${_doc}
                  -DGRAPH=${CMAKE_CURRENT_BINARY_DIR}/layering/graph.cmake -P ${_check})
 add_test(NAME "layering: no layer includes a header of a layer above it"
-         COMMAND ${CMAKE_COMMAND} -DMODE=includes -DDOC=${_doc} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${_check})
+         COMMAND ${CMAKE_COMMAND} -DMODE=includes -DDOC=${_doc} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DBINARY_DIR=${PROJECT_BINARY_DIR} -P ${_check})
 # The checks themselves fail where they must: a small tree whose lower layer includes the
 # higher one, and a built graph that differs from its table.
 set(_fixture ${CMAKE_CURRENT_LIST_DIR}/fixture)
