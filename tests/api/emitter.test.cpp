@@ -88,7 +88,7 @@ TEST_CASE("typed functions write the request table's kinds", "[api]") {
           "WorldEnd\n");
 }
 
-TEST_CASE("parameters resolve like the parser: inline, Declare, predefined; integers become floats", "[api]") {
+TEST_CASE("parameters resolve like the parser (inline, Declare, predefined) and integers become floats", "[api]") {
     rib::test::RecordingHandler rec;
     rib::api::Emitter ri(rec);
     ri.Declare("Kd2", "uniform float");
