@@ -12,7 +12,7 @@ librib_add_library(rib_import EXPORT_NAME import
     src/obj.cpp
     src/obj_normals.cpp
   PUBLIC_DEPS librib::core
-  PRIVATE_DEPS librib::model TinyGLTF::TinyGLTF OpenMeshCore OpenMeshTools)
+  PRIVATE_DEPS librib::model librib::api TinyGLTF::TinyGLTF OpenMeshCore OpenMeshTools)
 # Concave OBJ faces are triangulated with rib_geom (CGAL) when it is built; without it they
 # are written as PointsGeneralPolygons, which is exact too.
 if(TARGET rib_geom)

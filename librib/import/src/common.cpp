@@ -56,34 +56,23 @@ std::array<float, 16> toFloats(const Matrix4& m) {
 }
 }  // namespace
 
-void emitSimple(RequestHandler& out, RequestId id) { CallBuilder(id).emit(out); }
-
-void emitIdentifier(RequestHandler& out, std::string_view name) {
+void emitIdentifier(api::Emitter& ri, std::string_view name) {
     if (name.empty()) return;
-    CallBuilder b(RequestId::Attribute);
-    b.string("identifier").param("name", name);
-    b.emit(out);
+    ri.Attribute("identifier", {{"name", name}});
 }
 
-void emitConcat(RequestHandler& out, const Matrix4& m) {
-    auto a = toFloats(m);
-    CallBuilder b(RequestId::ConcatTransform);
-    b.floats(std::span<const float>(a));
-    b.emit(out);
+void emitConcat(api::Emitter& ri, const Matrix4& m) {
+    const auto a = toFloats(m);
+    ri.ConcatTransform(a);
 }
 
-void emitHeader(RequestHandler& out, const ImageOptions& image) {
+void emitHeader(api::Emitter& ri, const ImageOptions& image) {
     if (!image.header) return;
-    Comment c;
-    c.text = "RenderMan RIB-Structure 1.1";
-    c.structure = true;
-    out.comment(c);
-    CallBuilder b(RequestId::version);
-    b.real(3.04f);
-    b.emit(out);
+    ri.comment("RenderMan RIB-Structure 1.1", true);
+    ri.version(3.04f);
 }
 
-void emitCamera(RequestHandler& out, const CameraDesc& cam, const ImageOptions& image) {
+void emitCamera(api::Emitter& ri, const CameraDesc& cam, const ImageOptions& image) {
     int w = image.width > 0 ? image.width : 640;
     double aspect = cam.aspect;
     if (cam.orthographic) aspect = cam.ymag != 0 ? std::abs(cam.xmag / cam.ymag) : 1;
@@ -93,95 +82,63 @@ void emitCamera(RequestHandler& out, const CameraDesc& cam, const ImageOptions& 
         h = std::max(1, static_cast<int>(std::lround(w / aspect)));
     }
     double screenAspect = static_cast<double>(w) / h;
-    {
-        CallBuilder b(RequestId::Format);
-        b.integer(w).integer(h).real(1.f);
-        b.emit(out);
-    }
+    ri.Format(w, h, 1.f);
     if (cam.orthographic) {
-        CallBuilder b(RequestId::Projection);
-        b.string("orthographic");
-        b.emit(out);
-        CallBuilder s(RequestId::ScreenWindow);
-        s.floats({f(-std::abs(cam.xmag)), f(std::abs(cam.xmag)), f(-std::abs(cam.ymag)), f(std::abs(cam.ymag))});
-        s.emit(out);
+        ri.Projection("orthographic");
+        ri.ScreenWindow(f(-std::abs(cam.xmag)), f(std::abs(cam.xmag)), f(-std::abs(cam.ymag)), f(std::abs(cam.ymag)));
     } else {
         // An explicit ScreenWindow makes "fov" the vertical angle whatever the aspect ratio
         // (the default window would make it the shorter side's angle).
-        CallBuilder b(RequestId::Projection);
-        b.string("perspective").param("fov", {f(cam.yfov * 180.0 / 3.14159265358979323846)});
-        b.emit(out);
-        CallBuilder s(RequestId::ScreenWindow);
-        s.floats({f(-screenAspect), f(screenAspect), -1.f, 1.f});
-        s.emit(out);
+        ri.Projection("perspective", {{"fov", {f(cam.yfov * 180.0 / 3.14159265358979323846)}}});
+        ri.ScreenWindow(f(-screenAspect), f(screenAspect), -1.f, 1.f);
     }
     {
-        CallBuilder b(RequestId::Clipping);
         double znear = cam.znear > 0 ? cam.znear : 1e-3;
         double zfar = cam.zfar > znear ? cam.zfar : 1e30;
-        b.real(f(znear)).real(f(zfar));
-        b.emit(out);
+        ri.Clipping(f(znear), f(zfar));
     }
-    if (!image.display.empty()) {
-        CallBuilder b(RequestId::Display);
-        b.string(image.display).string(image.displayDriver).string(image.displayMode);
-        b.emit(out);
-    }
-    {
-        CallBuilder b(RequestId::Scale);
-        b.real(1.f).real(1.f).real(-1.f);
-        b.emit(out);
-    }
+    if (!image.display.empty()) ri.Display(image.display, image.displayDriver, image.displayMode);
+    ri.Scale(1.f, 1.f, -1.f);
     Matrix4 worldToCamera;   // the identity when the camera matrix has no inverse
     invert(cam.cameraToWorld, worldToCamera);
-    emitConcat(out, worldToCamera);
+    emitConcat(ri, worldToCamera);
 }
 
-void emitWorldBegin(RequestHandler& out) {
-    emitSimple(out, RequestId::WorldBegin);
-    CallBuilder b(RequestId::Orientation);
-    b.string("rh");
-    b.emit(out);
+void emitWorldBegin(api::Emitter& ri) {
+    ri.WorldBegin();
+    ri.Orientation("rh");
 }
 
-void emitShading(RequestHandler& out, const Shading& s, ShadingTarget target) {
-    {
-        CallBuilder b(RequestId::Color);
-        b.floats({s.base[0], s.base[1], s.base[2]});
-        b.emit(out);
-    }
+void emitShading(api::Emitter& ri, const Shading& s, ShadingTarget target) {
+    ri.Color(s.base);
     if (s.opacity < 1.f) {
-        CallBuilder b(RequestId::Opacity);
-        b.floats({s.opacity, s.opacity, s.opacity});
-        b.emit(out);
+        const float o[] = {s.opacity, s.opacity, s.opacity};
+        ri.Opacity(o);
     }
-    if (s.sides == 1 || s.sides == 2) {
-        CallBuilder b(RequestId::Sides);
-        b.integer(s.sides);
-        b.emit(out);
-    }
+    if (s.sides == 1 || s.sides == 2) ri.Sides(s.sides);
     // RSL roughness is 1 / specular exponent; glTF's perceptual roughness squared is the
     // usual GGX alpha, which serves as that reciprocal exponent.
     float rslRough = std::clamp(s.roughness * s.roughness, 0.001f, 1.f);
     if (target == ShadingTarget::Standard) {
-        CallBuilder b(RequestId::Surface);
         if (s.unlit) {
-            b.string("constant");
+            ri.Surface("constant");
         } else if (s.metallic >= 0.5f && !s.hasSpecular) {
-            b.string("metal").param("Ks", {1.f}).param("roughness", {rslRough});
+            ri.Surface("metal", {{"Ks", {1.f}}, {"roughness", {rslRough}}});
         } else {
-            b.string(s.texture.empty() ? "plastic" : "paintedplastic");
-            b.param("Kd", {1.f});
+            std::vector<api::Parameter> ps;
+            ps.emplace_back("Kd", 1.f);
+            const float spec[] = {s.specular[0], s.specular[1], s.specular[2]};
             if (s.hasSpecular) {
-                b.param("Ks", {1.f})
-                    .param("specularcolor", {s.specular[0], s.specular[1], s.specular[2]})
-                    .param("roughness", {std::clamp(s.specularRoughness, 0.001f, 1.f)});
+                ps.emplace_back("Ks", 1.f);
+                ps.emplace_back("specularcolor", std::span<const float>(spec));
+                ps.emplace_back("roughness", std::clamp(s.specularRoughness, 0.001f, 1.f));
             } else {
-                b.param("Ks", {0.5f * (1.f - s.roughness)}).param("roughness", {rslRough});
+                ps.emplace_back("Ks", 0.5f * (1.f - s.roughness));
+                ps.emplace_back("roughness", rslRough);
             }
-            if (!s.texture.empty()) b.param("texturename", s.texture);
+            if (!s.texture.empty()) ps.emplace_back("texturename", std::string_view(s.texture));
+            ri.Surface(s.texture.empty() ? "plastic" : "paintedplastic", ps);
         }
-        b.emit(out);
         return;
     }
     // Pixar RenderMan (RIS): PxrSurface with its diffuse and specular lobes fed from the
@@ -190,118 +147,102 @@ void emitShading(RequestHandler& out, const Shading& s, ShadingTarget target) {
     std::string colorRef;
     if (!s.texture.empty()) {
         std::string tex = name + "_baseColor";
-        CallBuilder p(RequestId::Pattern);
         // glTF and OBJ st are written in RenderMan's convention (t = 0 at the top row), so
         // PxrTexture must not flip t again.
-        p.string("PxrTexture").string(tex).param("string filename", s.texture)
-            .param("int invertT", {std::int32_t{0}}).param("int linearize", {std::int32_t{1}});
-        p.emit(out);
+        ri.Pattern("PxrTexture", tex, {{"string filename", std::string_view(s.texture)},
+                                       {"int invertT", {std::int32_t{0}}},
+                                       {"int linearize", {std::int32_t{1}}}});
         colorRef = tex + ":resultRGB";
     } else if (s.vertexColor) {
         std::string pv = name + "_Cs";
-        CallBuilder p(RequestId::Pattern);
-        p.string("PxrPrimvar").string(pv).param("string varname", "Cs").param("string type", "color");
-        p.emit(out);
+        ri.Pattern("PxrPrimvar", pv, {{"string varname", "Cs"}, {"string type", "color"}});
         colorRef = pv + ":resultRGB";
     }
-    CallBuilder b(RequestId::Bxdf);
     if (s.unlit) {
-        b.string("PxrConstant").string(name);
-        if (colorRef.empty()) b.param("color emitColor", {s.base[0], s.base[1], s.base[2]});
-        else b.param("reference color emitColor", colorRef);
-        b.emit(out);
+        if (colorRef.empty()) ri.Bxdf("PxrConstant", name, {{"color emitColor", std::span<const float>(s.base)}});
+        else ri.Bxdf("PxrConstant", name, {{"reference color emitColor", std::string_view(colorRef)}});
         return;
     }
-    b.string("PxrSurface").string(name);
     float metal = s.hasSpecular ? 0.f : s.metallic;
+    std::vector<api::Parameter> ps;
+    const float diffuse[] = {s.base[0] * (1 - metal), s.base[1] * (1 - metal), s.base[2] * (1 - metal)};
     if (colorRef.empty())
-        b.param("color diffuseColor", {s.base[0] * (1 - metal), s.base[1] * (1 - metal), s.base[2] * (1 - metal)});
+        ps.emplace_back("color diffuseColor", std::span<const float>(diffuse));
     else
-        b.param("reference color diffuseColor", colorRef);
-    b.param("float diffuseGain", {1.f});
+        ps.emplace_back("reference color diffuseColor", std::string_view(colorRef));
+    ps.emplace_back("float diffuseGain", 1.f);
+    // Dielectric F0 = 0.04; metals take their base colour as F0 (glTF's BRDF).
+    float fc[3];
+    for (int i = 0; i < 3; ++i) fc[i] = 0.04f * (1 - metal) + s.base[i] * metal;
     if (s.hasSpecular) {
-        b.param("color specularFaceColor", {s.specular[0], s.specular[1], s.specular[2]});
-        b.param("float specularRoughness", {std::clamp(std::sqrt(s.specularRoughness), 0.f, 1.f)});
+        ps.emplace_back("color specularFaceColor", std::span<const float>(s.specular));
+        ps.emplace_back("float specularRoughness", std::clamp(std::sqrt(s.specularRoughness), 0.f, 1.f));
     } else {
-        // Dielectric F0 = 0.04; metals take their base colour as F0 (glTF's BRDF).
-        float fc[3];
-        for (int i = 0; i < 3; ++i) fc[i] = 0.04f * (1 - metal) + s.base[i] * metal;
-        b.param("color specularFaceColor", {fc[0], fc[1], fc[2]});
-        b.param("float specularRoughness", {std::clamp(s.roughness, 0.f, 1.f)});
+        ps.emplace_back("color specularFaceColor", std::span<const float>(fc));
+        ps.emplace_back("float specularRoughness", std::clamp(s.roughness, 0.f, 1.f));
     }
-    if (s.opacity < 1.f) b.param("float presence", {s.opacity});
-    b.emit(out);
+    if (s.opacity < 1.f) ps.emplace_back("float presence", s.opacity);
+    ri.Bxdf("PxrSurface", name, ps);
 }
 
-void emitLight(RequestHandler& out, const LightDesc& light, ShadingTarget target, int handle) {
-    emitSimple(out, RequestId::AttributeBegin);
-    emitIdentifier(out, light.name);
-    emitConcat(out, light.lightToWorld);
+void emitLight(api::Emitter& ri, const LightDesc& light, ShadingTarget target, int handle) {
+    ri.AttributeBegin();
+    emitIdentifier(ri, light.name);
+    emitConcat(ri, light.lightToWorld);
     if (target == ShadingTarget::Standard) {
         // Standard lights have no photometric units: pointlight and spotlight fall off as
         // intensity / d^2, which is exactly how glTF's candela give lux, and distantlight's
         // intensity is glTF's lux. So the numbers are carried unchanged.
-        CallBuilder b(RequestId::LightSource);
+        std::string_view shader;
         switch (light.kind) {
-        case LightKind::Point: b.string("pointlight"); break;
-        case LightKind::Spot: b.string("spotlight"); break;
-        case LightKind::Directional: b.string("distantlight"); break;
+        case LightKind::Point: shader = "pointlight"; break;
+        case LightKind::Spot: shader = "spotlight"; break;
+        case LightKind::Directional: shader = "distantlight"; break;
         }
-        b.integer(handle);
-        b.param("intensity", {light.intensity})
-            .param("lightcolor", {light.color[0], light.color[1], light.color[2]})
-            .param("from", {0.f, 0.f, 0.f});
-        if (light.kind != LightKind::Point) b.param("to", {0.f, 0.f, -1.f});
+        std::vector<api::Parameter> ps;
+        ps.emplace_back("intensity", light.intensity);
+        ps.emplace_back("lightcolor", std::span<const float>(light.color));
+        static constexpr float kOrigin[] = {0.f, 0.f, 0.f};
+        static constexpr float kDown[] = {0.f, 0.f, -1.f};
+        ps.emplace_back("from", std::span<const float>(kOrigin));
+        if (light.kind != LightKind::Point) ps.emplace_back("to", std::span<const float>(kDown));
         if (light.kind == LightKind::Spot) {
             // glTF's spot has no cos^n falloff inside the cone: beamdistribution 0.
-            b.param("coneangle", {light.outerCone})
-                .param("conedeltaangle", {std::max(0.f, light.outerCone - light.innerCone)})
-                .param("beamdistribution", {0.f});
+            ps.emplace_back("coneangle", light.outerCone);
+            ps.emplace_back("conedeltaangle", std::max(0.f, light.outerCone - light.innerCone));
+            ps.emplace_back("beamdistribution", 0.f);
         }
-        b.emit(out);
+        ri.LightSource(shader, handle, ps);
     } else {
         // RIS lights are area emitters in their local space; a point/spot light becomes a
         // small PxrSphereLight aimed down -Z (prman lights emit along +Z of their space, so
         // the sphere is turned around), a directional one a PxrDistantLight.
         std::string name = light.name.empty() ? "light" + std::to_string(handle) : light.name;
-        CallBuilder b(RequestId::Light);
-        if (light.kind == LightKind::Directional) {
-            b.string("PxrDistantLight").string(name);
-        } else {
-            b.string("PxrSphereLight").string(name);
-        }
-        b.param("float intensity", {light.intensity})
-            .param("color lightColor", {light.color[0], light.color[1], light.color[2]});
+        std::vector<api::Parameter> ps;
+        ps.emplace_back("float intensity", light.intensity);
+        ps.emplace_back("color lightColor", std::span<const float>(light.color));
         if (light.kind == LightKind::Spot) {
-            b.param("float coneAngle", {light.outerCone * 57.29578f})
-                .param("float coneSoftness",
-                       {light.outerCone > 0 ? std::clamp(1.f - light.innerCone / light.outerCone, 0.f, 1.f) : 0.f});
+            ps.emplace_back("float coneAngle", light.outerCone * 57.29578f);
+            ps.emplace_back("float coneSoftness",
+                            light.outerCone > 0 ? std::clamp(1.f - light.innerCone / light.outerCone, 0.f, 1.f) : 0.f);
         }
-        CallBuilder flip(RequestId::Scale);
-        flip.real(1.f).real(1.f).real(-1.f);
-        flip.emit(out);
-        b.emit(out);
+        ri.Scale(1.f, 1.f, -1.f);
+        ri.Light(light.kind == LightKind::Directional ? "PxrDistantLight" : "PxrSphereLight", name, ps);
     }
-    emitSimple(out, RequestId::AttributeEnd);
-    if (target == ShadingTarget::Standard) {
-        CallBuilder il(RequestId::Illuminate);
-        il.integer(handle).integer(1);
-        il.emit(out);
-    }
+    ri.AttributeEnd();
+    if (target == ShadingTarget::Standard) ri.Illuminate(handle, 1);
 }
 
-std::size_t emitDefaultLights(RequestHandler& out, const CameraDesc& cam, ShadingTarget target,
+std::size_t emitDefaultLights(api::Emitter& ri, const CameraDesc& cam, ShadingTarget target,
                               int& nextLightHandle) {
     LightDesc head;
     head.kind = LightKind::Directional;
     head.name = "headlight";
     head.intensity = 1.f;
     head.lightToWorld = cam.cameraToWorld;
-    emitLight(out, head, target, nextLightHandle++);
+    emitLight(ri, head, target, nextLightHandle++);
     if (target == ShadingTarget::Standard) {
-        CallBuilder b(RequestId::LightSource);
-        b.string("ambientlight").integer(nextLightHandle).param("intensity", {0.1f});
-        b.emit(out);
+        ri.LightSource("ambientlight", nextLightHandle, {{"intensity", {0.1f}}});
         ++nextLightHandle;
         return 2;
     }

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rib/api/emitter.hpp"
 #include "rib/diagnostics.hpp"
 #include "rib/handler.hpp"
 #include "rib/import/common.hpp"
@@ -50,12 +51,12 @@ CameraDesc framingCamera(const Bound& bound, double aspect);
 /// world-to-camera transform, with the one handedness conversion of the toolkit: RenderMan's
 /// camera space is left-handed looking down +Z, so `Scale 1 1 -1` follows the inverse of
 /// the right-handed camera-to-world matrix. World coordinates stay the source's.
-void emitCamera(RequestHandler& out, const CameraDesc& cam, const ImageOptions& image);
+void emitCamera(api::Emitter& ri, const CameraDesc& cam, const ImageOptions& image);
 
 /// WorldBegin, then `Orientation "rh"`: glTF and OBJ faces are counter-clockwise seen from
 /// their front in a right-handed frame. The orientation is absolute from here on, so a node
 /// with a mirroring transform (negative determinant) flips its front faces, as glTF says.
-void emitWorldBegin(RequestHandler& out);
+void emitWorldBegin(api::Emitter& ri);
 
 /// Source-independent material description.
 struct Shading {
@@ -74,12 +75,12 @@ struct Shading {
 };
 /// Color, Opacity, Sides and the surface (Surface or Pattern+Bxdf). Must be inside an
 /// attribute block.
-void emitShading(RequestHandler& out, const Shading& s, ShadingTarget target);
+void emitShading(api::Emitter& ri, const Shading& s, ShadingTarget target);
 
 /// Headlight (a distant light at the camera, along its view direction) plus a dim ambient
 /// light, so a file without lights still renders. Lights are turned on with Illuminate
 /// after their attribute block so they stay on for the whole world.
-std::size_t emitDefaultLights(RequestHandler& out, const CameraDesc& cam, ShadingTarget target,
+std::size_t emitDefaultLights(api::Emitter& ri, const CameraDesc& cam, ShadingTarget target,
                               int& nextLightHandle);
 
 enum class LightKind : std::uint8_t { Point, Spot, Directional };
@@ -92,13 +93,12 @@ struct LightDesc {
     Matrix4 lightToWorld;             ///< the light shines down its local -Z
     std::string name;
 };
-void emitLight(RequestHandler& out, const LightDesc& light, ShadingTarget target, int handle);
+void emitLight(api::Emitter& ri, const LightDesc& light, ShadingTarget target, int handle);
 
-/// Convenience wrappers around CallBuilder for the requests without parameters.
-void emitSimple(RequestHandler& out, RequestId id);
-void emitIdentifier(RequestHandler& out, std::string_view name);
-void emitConcat(RequestHandler& out, const Matrix4& m);
-void emitHeader(RequestHandler& out, const ImageOptions& image);
+/// `Attribute "identifier" "name"`, a matrix as ConcatTransform, the structure header.
+void emitIdentifier(api::Emitter& ri, std::string_view name);
+void emitConcat(api::Emitter& ri, const Matrix4& m);
+void emitHeader(api::Emitter& ri, const ImageOptions& image);
 
 /// A diagnostic at a known position.
 SourceRange lineRange(FileId file, std::uint32_t line, std::uint32_t column, std::uint64_t begin,

@@ -40,7 +40,6 @@ using detail::CameraDesc;
 using detail::JsonLocator;
 using detail::JsonStep;
 using detail::Shading;
-using detail::emitSimple;
 
 using Path = std::vector<JsonStep>;
 
@@ -166,34 +165,6 @@ struct Geometry {
     bool periodic = false;
 };
 
-/// A Call whose array values are views of the importer's own arrays instead of copies:
-/// `builder` resolves the request and parameter declarations (over empty arrays), then each
-/// array value is pointed at the data, which must outlive the request() call.
-class ViewCall {
-public:
-    explicit ViewCall(CallBuilder& builder)
-        : m_call(builder.call()), m_args(m_call.args.begin(), m_call.args.end()),
-          m_params(m_call.params.begin(), m_call.params.end()) {
-        m_call.args = m_args;
-        m_call.params = m_params;
-    }
-    ViewCall& arg(std::size_t i, std::span<const std::int32_t> v) {
-        m_args[i].ints = v;
-        return *this;
-    }
-    ViewCall& param(std::size_t i, std::span<const float> v) {
-        // (The bound check also spares g++ 12 -O3 a false null-dereference warning.)
-        if (i < m_params.size()) m_params[i].value.floats = v;
-        return *this;
-    }
-    void emit(RequestHandler& out) const { out.request(m_call); }
-
-private:
-    Call m_call;
-    std::vector<Value> m_args;
-    std::vector<Param> m_params;
-};
-
 std::span<const std::int32_t> asInts(const std::vector<std::uint32_t>& v) {
     // Signed and unsigned variants of one integer type may alias.
     return {reinterpret_cast<const std::int32_t*>(v.data()), v.size()};
@@ -261,7 +232,7 @@ public:
     /// JSON without them).
     GltfImporter(const tinygltf::Model& model, RequestHandler& out, DiagnosticEngine& diags,
                  const JsonLocator& loc, const GltfOptions& opt, std::filesystem::path dir, std::size_t animations)
-        : m(model), m_out(out), m_diags(diags), m_loc(loc), m_opt(opt), m_dir(std::move(dir)), m_animations(animations) {}
+        : m(model), m_ri(out), m_diags(diags), m_loc(loc), m_opt(opt), m_dir(std::move(dir)), m_animations(animations) {}
 
     bool run();
 
@@ -321,7 +292,7 @@ private:
     CameraDesc camera(int camIndex, const Matrix4& world);
 
     const tinygltf::Model& m;
-    RequestHandler& m_out;
+    api::Emitter m_ri;
     DiagnosticEngine& m_diags;
     const JsonLocator& m_loc;
     const GltfOptions& m_opt;
@@ -1056,44 +1027,26 @@ CameraDesc GltfImporter::camera(int camIndex, const Matrix4& world) {
 
 void GltfImporter::emitGeometry(const Geometry& g) {
     ++m_stats.primitives;
-    // The arrays are handed over as views (ViewCall): a mesh is never copied into the Call.
-    const std::span<const float> none;
+    // The arrays are handed over as views: a mesh is never copied into the Call.
+    std::vector<api::Parameter> ps;
+    ps.emplace_back("P", g.P.span());
     if (g.kind == Geometry::Faces) {
-        CallBuilder b(RequestId::PointsPolygons);
-        b.ints(std::span<const std::int32_t>()).ints(std::span<const std::int32_t>()).param("P", none);
-        if (!g.N.empty()) b.param("N", none);
-        if (!g.st.empty()) b.param("st", none);
-        if (!g.Cs.empty()) b.param("Cs", none);
-        ViewCall c(b);
-        c.arg(0, g.nverts).arg(1, asInts(g.verts)).param(0, g.P.span());
-        std::size_t k = 1;
-        if (!g.N.empty()) c.param(k++, g.N.span());
-        if (!g.st.empty()) c.param(k++, g.st.span());
-        if (!g.Cs.empty()) c.param(k++, g.Cs);
-        c.emit(m_out);
+        if (!g.N.empty()) ps.emplace_back("N", g.N.span());
+        if (!g.st.empty()) ps.emplace_back("st", g.st.span());
+        if (!g.Cs.empty()) ps.emplace_back("Cs", std::span<const float>(g.Cs));
+        m_ri.PointsPolygons(g.nverts, asInts(g.verts), ps);
         m_stats.vertices += g.P.size() / 3;
         m_stats.faces += g.nverts.size();
         return;
     }
+    ps.emplace_back("constantwidth", m_width);
+    if (!g.Cs.empty()) ps.emplace_back("Cs", std::span<const float>(g.Cs));
     if (g.kind == Geometry::Curves) {
-        CallBuilder b(RequestId::Curves);
-        b.string("linear").ints(std::span<const std::int32_t>()).string(g.periodic ? "periodic" : "nonperiodic");
-        b.param("P", none).param("constantwidth", {m_width});
-        if (!g.Cs.empty()) b.param("Cs", none);
-        ViewCall c(b);
-        c.arg(1, g.nverts).param(0, g.P.span());
-        if (!g.Cs.empty()) c.param(2, g.Cs);
-        c.emit(m_out);
+        m_ri.Curves("linear", g.nverts, g.periodic ? "periodic" : "nonperiodic", ps);
         m_stats.curves += g.nverts.size();
         return;
     }
-    CallBuilder b(RequestId::Points);
-    b.param("P", none).param("constantwidth", {m_width});
-    if (!g.Cs.empty()) b.param("Cs", none);
-    ViewCall c(b);
-    c.param(0, g.P.span());
-    if (!g.Cs.empty()) c.param(2, g.Cs);
-    c.emit(m_out);
+    m_ri.Points(ps);
     m_stats.points += g.P.size() / 3;
 }
 
@@ -1102,21 +1055,19 @@ void GltfImporter::emitPrimitive(int mesh, int prim, const std::vector<double>& 
     auto obj = m_objectHandles.find({mesh, prim});
     if (obj != m_objectHandles.end()) {
         if (obj->second == 0) return;   // the definition failed (reported there)
-        emitSimple(m_out, RequestId::AttributeBegin);
-        detail::emitShading(m_out, shading(p.material, p.attributes.count("COLOR_0") > 0), m_opt.target);
-        CallBuilder b(RequestId::ObjectInstance);
-        b.integer(obj->second);
-        b.emit(m_out);
+        m_ri.AttributeBegin();
+        detail::emitShading(m_ri, shading(p.material, p.attributes.count("COLOR_0") > 0), m_opt.target);
+        m_ri.ObjectInstance(obj->second);
         ++m_stats.instances;
-        emitSimple(m_out, RequestId::AttributeEnd);
+        m_ri.AttributeEnd();
         return;
     }
     Geometry g;
     if (!extract(mesh, prim, weights, g)) return;
-    emitSimple(m_out, RequestId::AttributeBegin);
-    detail::emitShading(m_out, shading(p.material, !g.Cs.empty()), m_opt.target);
+    m_ri.AttributeBegin();
+    detail::emitShading(m_ri, shading(p.material, !g.Cs.empty()), m_opt.target);
     emitGeometry(g);
-    emitSimple(m_out, RequestId::AttributeEnd);
+    m_ri.AttributeEnd();
 }
 
 void GltfImporter::emitMesh(int node, int mesh, const SceneInfo& info) {
@@ -1128,10 +1079,10 @@ void GltfImporter::emitMesh(int node, int mesh, const SceneInfo& info) {
 
 void GltfImporter::emitNode(int node, const SceneInfo& info, int depth) {
     const auto& n = m.nodes[static_cast<std::size_t>(node)];
-    emitSimple(m_out, RequestId::AttributeBegin);
-    detail::emitIdentifier(m_out, n.name.empty() ? "node" + std::to_string(node) : n.name);
+    m_ri.AttributeBegin();
+    detail::emitIdentifier(m_ri, n.name.empty() ? "node" + std::to_string(node) : n.name);
     Matrix4 local = localMatrix(node);
-    if (local != Matrix4::identity()) detail::emitConcat(m_out, local);
+    if (local != Matrix4::identity()) detail::emitConcat(m_ri, local);
     if (n.mesh >= 0 && static_cast<std::size_t>(n.mesh) < m.meshes.size() && n.skin < 0) emitMesh(node, n.mesh, info);
     // collectScene has proven the hierarchy a tree; the depth limit only bounds recursion.
     constexpr int kMaxDepth = 4096;
@@ -1144,7 +1095,7 @@ void GltfImporter::emitNode(int node, const SceneInfo& info, int depth) {
         }
         emitNode(c, info, depth + 1);
     }
-    emitSimple(m_out, RequestId::AttributeEnd);
+    m_ri.AttributeEnd();
 }
 
 void GltfImporter::emitScene(const SceneInfo& info, int sceneIndex) {
@@ -1186,8 +1137,8 @@ void GltfImporter::emitScene(const SceneInfo& info, int sceneIndex) {
         // Lines and points get a width of 0.2% of the scene diagonal (glTF gives none).
         m_width = std::max(static_cast<float>(std::sqrt(d) * 0.002), 1e-6f);
     }
-    detail::emitCamera(m_out, cam, m_opt.image);
-    detail::emitWorldBegin(m_out);
+    detail::emitCamera(m_ri, cam, m_opt.image);
+    detail::emitWorldBegin(m_ri);
 
     for (const auto& l : info.lights) {
         const auto& n = m.nodes[static_cast<std::size_t>(l.node)];
@@ -1217,11 +1168,11 @@ void GltfImporter::emitScene(const SceneInfo& info, int sceneIndex) {
         if (L.range > 0)
             reportOnce("range", DiagCode::GltfDropped, {"extensions", "KHR_lights_punctual", "lights", li, "range"},
                        "light range (a cutoff distance) has no RIB equivalent; the light is unbounded");
-        detail::emitLight(m_out, d, m_opt.target, m_nextLight++);
+        detail::emitLight(m_ri, d, m_opt.target, m_nextLight++);
         ++m_stats.lights;
     }
     if (info.lights.empty() && m_opt.defaultLights)
-        m_stats.lights += detail::emitDefaultLights(m_out, cam, m_opt.target, m_nextLight);
+        m_stats.lights += detail::emitDefaultLights(m_ri, cam, m_opt.target, m_nextLight);
 
     // Meshes placed by several nodes: each primitive once, as an object.
     m_objectHandles.clear();
@@ -1244,11 +1195,9 @@ void GltfImporter::emitScene(const SceneInfo& info, int sceneIndex) {
                 continue;
             }
             int h = m_nextObject++;
-            CallBuilder b(RequestId::ObjectBegin);
-            b.integer(h);
-            b.emit(m_out);
+            m_ri.ObjectBegin(h);
             emitGeometry(g);
-            emitSimple(m_out, RequestId::ObjectEnd);
+            m_ri.ObjectEnd();
             ++m_stats.objects;
             m_objectHandles[{mesh, static_cast<int>(pi)}] = h;
         }
@@ -1258,13 +1207,13 @@ void GltfImporter::emitScene(const SceneInfo& info, int sceneIndex) {
 
     for (const auto& s : info.skinned) {
         const auto& n = m.nodes[static_cast<std::size_t>(s.node)];
-        emitSimple(m_out, RequestId::AttributeBegin);
-        detail::emitIdentifier(m_out, n.name.empty() ? "node" + std::to_string(s.node) : n.name);
+        m_ri.AttributeBegin();
+        detail::emitIdentifier(m_ri, n.name.empty() ? "node" + std::to_string(s.node) : n.name);
         emitMesh(s.node, n.mesh, info);
-        emitSimple(m_out, RequestId::AttributeEnd);
+        m_ri.AttributeEnd();
     }
     if (m_stats.primitives == 0) report(DiagCode::GltfNoGeometry, {"scenes", sceneIndex}, "scene " + std::to_string(sceneIndex) + " has no geometry that could be converted");
-    emitSimple(m_out, RequestId::WorldEnd);
+    m_ri.WorldEnd();
 }
 
 bool GltfImporter::run() {
@@ -1309,19 +1258,17 @@ bool GltfImporter::run() {
     }
     if (!ok) return false;   // a cyclic hierarchy has no meaning; emit nothing
 
-    detail::emitHeader(m_out, m_opt.image);
+    detail::emitHeader(m_ri, m_opt.image);
     bool frames = scenes.size() > 1;
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         if (frames) {
-            CallBuilder b(RequestId::FrameBegin);
-            b.integer(static_cast<std::int32_t>(i + 1));
-            b.emit(m_out);
+            m_ri.FrameBegin(static_cast<std::int32_t>(i + 1));
         }
         std::size_t before = m_stats.primitives;
         m_stats.primitives = 0;
         emitScene(infos[i], std::max(scenes[i].first, 0));
         m_stats.primitives += before;
-        if (frames) emitSimple(m_out, RequestId::FrameEnd);
+        if (frames) m_ri.FrameEnd();
     }
     if (m_opt.stats) *m_opt.stats = m_stats;
     return !m_failed;

@@ -44,9 +44,24 @@ bool objCanTriangulate() {
 
 namespace {
 
+/// A face mesh's vertex data as a parameter list: P, then st, N and Cs where present.
+std::vector<api::Parameter> vertexData(const std::vector<float>& P, std::string_view stToken,
+                                       const std::vector<float>& st, bool haveSt, std::string_view nToken,
+                                       const std::vector<float>& N, bool haveN, const std::vector<float>& Cs) {
+    std::vector<api::Parameter> ps;
+    ps.emplace_back("P", std::span<const float>(P));
+    if (haveSt) ps.emplace_back(stToken, std::span<const float>(st));
+    if (haveN) ps.emplace_back(nToken, std::span<const float>(N));
+    if (!Cs.empty()) ps.emplace_back("Cs", std::span<const float>(Cs));
+    return ps;
+}
+
+}  // namespace
+
+namespace {
+
 using detail::Bound;
 using detail::Shading;
-using detail::emitSimple;
 
 struct Corner {
     std::int32_t v = -1, vt = -1, vn = -1;
@@ -190,7 +205,7 @@ void forEachLine(std::string_view text, Fn&& fn, std::size_t pos = 0) {
 class ObjImporter {
 public:
     ObjImporter(RequestHandler& out, SourceManager& sources, DiagnosticEngine& diags, const ObjOptions& opt)
-        : m_out(out), m_sources(sources), m_diags(diags), m_opt(opt) {}
+        : m_ri(out), m_sources(sources), m_diags(diags), m_opt(opt) {}
 
     bool run(FileId id, const std::filesystem::path& baseDir);
 
@@ -211,7 +226,7 @@ private:
     void emitBlock(const Block& b);
     void emitFaces(const Block& b);
 
-    RequestHandler& m_out;
+    api::Emitter m_ri;
     SourceManager& m_sources;
     DiagnosticEngine& m_diags;
     const ObjOptions& m_opt;
@@ -707,15 +722,10 @@ void ObjImporter::emitFaces(const Block& b) {
     std::string_view nToken = nFv ? "facevarying normal N" : "N";
     ++m_stats.primitives;
     if (m_opt.subdivision) {
-        CallBuilder sb(RequestId::SubdivisionMesh);
-        std::string_view tags[] = {"interpolateboundary"};
-        sb.string("catmull-clark").ints(std::span<const std::int32_t>(nverts)).ints(std::span<const std::int32_t>(verts));
-        sb.strings(std::span<const std::string_view>(tags)).ints({1, 0}).ints({1}).floats(std::span<const float>());
-        sb.param("P", std::span<const float>(P));
-        if (haveSt) sb.param(stToken, std::span<const float>(st));
-        if (haveN) sb.param(nToken, std::span<const float>(N));
-        if (!Cs.empty()) sb.param("Cs", std::span<const float>(Cs));
-        sb.emit(m_out);
+        const std::string_view tags[] = {"interpolateboundary"};
+        const std::int32_t nargs[] = {1, 0}, intargs[] = {1};
+        m_ri.SubdivisionMesh("catmull-clark", nverts, verts, tags, nargs, intargs, std::span<const float>(),
+                             vertexData(P, stToken, st, haveSt, nToken, N, haveN, Cs));
         m_stats.faces += nverts.size();
         return;
     }
@@ -770,30 +780,25 @@ void ObjImporter::emitFaces(const Block& b) {
         anyConcave = false;
     }
 #endif
-    CallBuilder pb(anyConcave ? RequestId::PointsGeneralPolygons : RequestId::PointsPolygons);
-    std::vector<std::int32_t> nloops;
+    const auto ps = vertexData(P, stToken, st, haveSt, nToken, N, haveN, Cs);
     if (anyConcave) {
         // One loop per polygon: PointsGeneralPolygons takes concave outlines as they are.
-        nloops.assign(nverts.size(), 1);
-        pb.ints(std::span<const std::int32_t>(nloops));
+        const std::vector<std::int32_t> nloops(nverts.size(), 1);
+        m_ri.PointsGeneralPolygons(nloops, nverts, verts, ps);
+    } else {
+        m_ri.PointsPolygons(nverts, verts, ps);
     }
-    pb.ints(std::span<const std::int32_t>(nverts)).ints(std::span<const std::int32_t>(verts));
-    pb.param("P", std::span<const float>(P));
-    if (haveSt) pb.param(stToken, std::span<const float>(st));
-    if (haveN) pb.param(nToken, std::span<const float>(N));
-    if (!Cs.empty()) pb.param("Cs", std::span<const float>(Cs));
-    pb.emit(m_out);
     m_stats.faces += nverts.size();
 }
 
 void ObjImporter::emitBlock(const Block& b) {
-    emitSimple(m_out, RequestId::AttributeBegin);
-    detail::emitIdentifier(m_out, b.name);
+    m_ri.AttributeBegin();
+    detail::emitIdentifier(m_ri, b.name);
     Shading s;
     if (b.material >= 0) s = m_materials[static_cast<std::size_t>(b.material)].shading;
     else s.name = "default";
     s.vertexColor = m_anyColor;
-    detail::emitShading(m_out, s, m_opt.target);
+    detail::emitShading(m_ri, s, m_opt.target);
     if (!b.faces.empty()) {
         // Faces with and without st / N cannot share one primitive (a primvar covers every
         // face), so a block splits by which attributes its faces carry.
@@ -821,11 +826,9 @@ void ObjImporter::emitBlock(const Block& b) {
                 if (m_anyColor) Cs.insert(Cs.end(), {m_vc[v * 3], m_vc[v * 3 + 1], m_vc[v * 3 + 2]});
             }
         }
-        CallBuilder cb(RequestId::Curves);
-        cb.string("linear").ints(std::span<const std::int32_t>(nv)).string("nonperiodic");
-        cb.param("P", std::span<const float>(P)).param("constantwidth", {m_width});
-        if (!Cs.empty()) cb.param("Cs", std::span<const float>(Cs));
-        cb.emit(m_out);
+        std::vector<api::Parameter> ps{{"P", std::span<const float>(P)}, {"constantwidth", m_width}};
+        if (!Cs.empty()) ps.emplace_back("Cs", std::span<const float>(Cs));
+        m_ri.Curves("linear", nv, "nonperiodic", ps);
         m_stats.curves += nv.size();
         ++m_stats.primitives;
     }
@@ -836,14 +839,13 @@ void ObjImporter::emitBlock(const Block& b) {
             P.insert(P.end(), {m_v[v * 3], m_v[v * 3 + 1], m_v[v * 3 + 2]});
             if (m_anyColor) Cs.insert(Cs.end(), {m_vc[v * 3], m_vc[v * 3 + 1], m_vc[v * 3 + 2]});
         }
-        CallBuilder pb(RequestId::Points);
-        pb.param("P", std::span<const float>(P)).param("constantwidth", {m_width});
-        if (!Cs.empty()) pb.param("Cs", std::span<const float>(Cs));
-        pb.emit(m_out);
+        std::vector<api::Parameter> ps{{"P", std::span<const float>(P)}, {"constantwidth", m_width}};
+        if (!Cs.empty()) ps.emplace_back("Cs", std::span<const float>(Cs));
+        m_ri.Points(ps);
         m_stats.points += b.points.size();
         ++m_stats.primitives;
     }
-    emitSimple(m_out, RequestId::AttributeEnd);
+    m_ri.AttributeEnd();
 }
 
 void ObjImporter::emit() {
@@ -855,15 +857,15 @@ void ObjImporter::emit() {
         // Lines and points get 0.2% of the model's diagonal as width (OBJ gives none).
         m_width = std::max(static_cast<float>(std::sqrt(d) * 0.002), 1e-6f);
     }
-    detail::emitHeader(m_out, m_opt.image);
+    detail::emitHeader(m_ri, m_opt.image);
     detail::CameraDesc cam;
     double aspect = 0;
     if (m_opt.image.width > 0 && m_opt.image.height > 0) aspect = static_cast<double>(m_opt.image.width) / m_opt.image.height;
     cam = detail::framingCamera(bound, aspect);
-    if (m_opt.camera) detail::emitCamera(m_out, cam, m_opt.image);
-    detail::emitWorldBegin(m_out);
+    if (m_opt.camera) detail::emitCamera(m_ri, cam, m_opt.image);
+    detail::emitWorldBegin(m_ri);
     int nextLight = 1;
-    if (m_opt.defaultLights) m_stats.lights += detail::emitDefaultLights(m_out, cam, m_opt.target, nextLight);
+    if (m_opt.defaultLights) m_stats.lights += detail::emitDefaultLights(m_ri, cam, m_opt.target, nextLight);
     m_usedVertex.assign(m_v.size() / 3, 0);
     bool any = false;
     for (const auto& b : m_blocks)
@@ -881,7 +883,7 @@ void ObjImporter::emit() {
         m_diags.report(DiagCode::ObjNoGeometry, detail::lineRange(m_file, 1, 1, 0, 0),
                        "no vertex, face, line or point to convert");
     }
-    emitSimple(m_out, RequestId::WorldEnd);
+    m_ri.WorldEnd();
 }
 
 bool ObjImporter::run(FileId id, const std::filesystem::path& baseDir) {
