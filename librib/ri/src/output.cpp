@@ -76,6 +76,7 @@ RibOutput::~RibOutput() {
 
 void RibOutput::emitRequest(RequestId id, std::span<const Value> args, api::Params params) {
     m_errorsBefore = m_engine.errorCount();
+    ++m_requests;
     m_emitter.emitRequest(id, args, params);
 }
 

@@ -71,9 +71,13 @@ public:
     std::size_t warningCount() const { return m_engine.warningCount(); }
     /// Requests not written because of an error finding.
     std::size_t droppedCount() const { return m_dropped; }
-    /// Bytes handed to the sink or buffered so far is not tracked; the encoder is exposed
-    /// for tools that need its state.
-    Encoder& encoder() { return *m_encoder; }
+    /// Requests passed to emitRequest() so far (written or held back).
+    std::uint64_t requestCount() const { return m_requests; }
+    /// Bytes written verbatim into the output, between requests (RiArchiveRecord "verbatim").
+    void verbatim(std::string_view bytes) { m_encoder->raw(bytes); }
+    /// The validator (null without validation): its graphics state knows the basis steps
+    /// and ColorSamples that size values.
+    const Validator* validator() const { return m_validator.get(); }
 
 private:
     class Gate;
@@ -96,6 +100,7 @@ private:
     api::Emitter m_emitter;
     std::size_t m_errorsBefore = 0;
     std::size_t m_dropped = 0;
+    std::uint64_t m_requests = 0;
     bool m_closed = false;
     bool m_result = false;
     std::string m_error;

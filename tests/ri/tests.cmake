@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: Apache-2.0
+# The C binding: classic RenderMan C programs compiled as C99 against <ri.h> (C is enabled for
+# these targets only), run by the ri_tests suite, which checks, converts and renders their RIB.
+if(TARGET rib_ri AND TARGET rib_render)
+  enable_language(C)
+  set(_ri_programs sphere mesh motion archives procedural bad_use)
+  set(_ri_defs "")
+  foreach(_p IN LISTS _ri_programs)
+    add_executable(ri_compat_${_p} ${CMAKE_CURRENT_LIST_DIR}/${_p}.c)
+    set_target_properties(ri_compat_${_p} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    target_compile_options(ri_compat_${_p} PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${LIBRIB_WERROR}>:-Werror>)
+    target_link_libraries(ri_compat_${_p} PRIVATE librib::ri)
+    string(TOUPPER ${_p} _P)
+    list(APPEND _ri_defs LIBRIB_RI_${_P}="$<TARGET_FILE:ri_compat_${_p}>")
+  endforeach()
+  librib_add_test_suite(ri_tests DIR ri DEPS librib::ri librib::check librib::render librib::write)
+  target_compile_definitions(ri_tests PRIVATE ${_ri_defs})
+  foreach(_p IN LISTS _ri_programs)
+    add_dependencies(ri_tests ri_compat_${_p})
+  endforeach()
+endif()
