@@ -11,6 +11,15 @@ option(LIBRIB_BUILD_RENDER "Reference renderer"          ON)
 option(LIBRIB_FUZZ         "libFuzzer targets (clang)"   OFF)
 option(LIBRIB_WERROR       "Warnings as errors"          OFF)
 option(LIBRIB_SANITIZE     "ASan+UBSan"                  OFF)
+# The Python package needs an interpreter with its headers and pybind11 (Debian python3-dev,
+# pybind11-dev): built when both are found. pybind11 is told to use FindPython3's choice
+# (-DPython3_EXECUTABLE=/usr/bin/python3 picks Debian's where another python3 comes first).
+find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+option(LIBRIB_BUILD_PYTHON "Python package librib (pybind11)" ${pybind11_FOUND})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -37,6 +46,9 @@ if(LIBRIB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 add_subdirectory(librib)
+if(LIBRIB_BUILD_PYTHON AND LIBRIB_BUILD_IMPORT AND LIBRIB_BUILD_RENDER)
+  add_subdirectory(python)
+endif()
 if(LIBRIB_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

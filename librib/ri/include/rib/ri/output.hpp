@@ -71,6 +71,8 @@ public:
     std::size_t warningCount() const { return m_engine.warningCount(); }
     /// Requests not written because of an error finding.
     std::size_t droppedCount() const { return m_dropped; }
+    /// The encoder, for writing Calls that need no validation straight through (conversion).
+    Encoder& encoder() { return *m_encoder; }
     /// Requests passed to emitRequest() so far (written or held back).
     std::uint64_t requestCount() const { return m_requests; }
     /// Bytes written verbatim into the output, between requests (RiArchiveRecord "verbatim").

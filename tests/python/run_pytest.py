@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: Apache-2.0
+"""Runs the librib Python tests under CTest: exit 77 (skipped) when pytest or numpy is not
+installed, otherwise pytest's own exit status."""
+import sys
+
+try:
+    import numpy  # noqa: F401
+    import pytest
+except ImportError as e:
+    print("SKIPPED: %s (install python3-pytest and python3-numpy)" % e)
+    sys.exit(77)
+
+sys.exit(pytest.main([sys.argv[1], "-q", "-p", "no:cacheprovider"]))
