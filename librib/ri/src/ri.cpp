@@ -629,11 +629,8 @@ RtArchiveHandle RiArchiveBegin(RtToken name, ...) {
 }
 
 RtVoid RiArchiveRecord(RtToken type, const char* format, ...) {
-    std::string_view t;
-    if (!need("RiArchiveRecord", type, "type", t) || !readable(format)) {
-        if (type && !format) report("RiArchiveRecord", DiagCode::RiNullArgument, "format is NULL");
-        return;
-    }
+    std::string_view t, f;
+    if (!need("RiArchiveRecord", type, "type", t) || !need("RiArchiveRecord", format, "format", f)) return;
     Context* c = context("RiArchiveRecord");
     if (!c) return;
     va_list ap;
@@ -1372,11 +1369,13 @@ RIB_ONE_STRING_LIST(RiGeometry, Geometry, "type")
 
 // --- Texture utilities -------------------------------------------------------------------
 
-RtVoid RiMakeTextureV(RtString imagefile, RtString texturefile, RtToken swrap, RtToken twrap, RtFilterFunc filterfunc,
-                      RtFloat swidth, RtFloat twidth, RtInt n, RtToken tokens[], RtPointer params[]) {
-    const char* P = "RiMakeTexture";
+namespace {
+/// MakeTexture and MakeBump: four strings, a filter, two widths.
+void writeMakeMap(const char* P, RequestId id, RtString imagefile, RtString outfile, RtToken swrap, RtToken twrap,
+                  RtFilterFunc filterfunc, RtFloat swidth, RtFloat twidth, RtInt n, RtToken tokens[],
+                  RtPointer params[]) {
     std::string_view a, b, c, d;
-    if (!need(P, imagefile, "imagefile", a) || !need(P, texturefile, "texturefile", b) || !need(P, swrap, "swrap", c) ||
+    if (!need(P, imagefile, "imagefile", a) || !need(P, outfile, "output file", b) || !need(P, swrap, "swrap", c) ||
         !need(P, twrap, "twrap", d))
         return;
     const char* f = filterName(filterfunc);
@@ -1388,7 +1387,73 @@ RtVoid RiMakeTextureV(RtString imagefile, RtString texturefile, RtToken swrap, R
     const Value args[] = {detail::stringValue(a),  detail::stringValue(b),      detail::stringValue(c),
                           detail::stringValue(d),  detail::stringValue(fs),     detail::floatValue(swidth),
                           detail::floatValue(twidth)};
-    write(P, RequestId::MakeTexture, args, n, tokens, params);
+    write(P, id, args, n, tokens, params);
+}
+}  // namespace
+
+RtVoid RiMakeTextureV(RtString imagefile, RtString texturefile, RtToken swrap, RtToken twrap, RtFilterFunc filterfunc,
+                      RtFloat swidth, RtFloat twidth, RtInt n, RtToken tokens[], RtPointer params[]) {
+    writeMakeMap("RiMakeTexture", RequestId::MakeTexture, imagefile, texturefile, swrap, twrap, filterfunc, swidth,
+                 twidth, n, tokens, params);
+}
+RtVoid RiMakeBumpV(RtString imagefile, RtString bumpfile, RtToken swrap, RtToken twrap, RtFilterFunc filterfunc,
+                   RtFloat swidth, RtFloat twidth, RtInt n, RtToken tokens[], RtPointer params[]) {
+    writeMakeMap("RiMakeBump", RequestId::MakeBump, imagefile, bumpfile, swrap, twrap, filterfunc, swidth, twidth, n,
+                 tokens, params);
+}
+RtVoid RiMakeBump(RtString imagefile, RtString bumpfile, RtToken swrap, RtToken twrap, RtFilterFunc filterfunc,
+                  RtFloat swidth, RtFloat twidth, ...) {
+    RIB_COLLECT(twidth);
+    RiMakeBumpV(imagefile, bumpfile, swrap, twrap, filterfunc, swidth, twidth, RIB_LIST);
+}
+
+RtVoid RiMakeLatLongEnvironmentV(RtString imagefile, RtString reflfile, RtFilterFunc filterfunc, RtFloat swidth,
+                                 RtFloat twidth, RtInt n, RtToken tokens[], RtPointer params[]) {
+    const char* P = "RiMakeLatLongEnvironment";
+    std::string_view a, b;
+    if (!need(P, imagefile, "imagefile", a) || !need(P, reflfile, "reflfile", b)) return;
+    const char* f = filterName(filterfunc);
+    if (!f) {
+        report(P, DiagCode::RiUnknownFunction, "the filter is not one of the Ri*Filter functions");
+        return;
+    }
+    const std::string_view fs = f;
+    const Value args[] = {detail::stringValue(a), detail::stringValue(b), detail::stringValue(fs),
+                          detail::floatValue(swidth), detail::floatValue(twidth)};
+    write(P, RequestId::MakeLatLongEnvironment, args, n, tokens, params);
+}
+RtVoid RiMakeLatLongEnvironment(RtString imagefile, RtString reflfile, RtFilterFunc filterfunc, RtFloat swidth,
+                                RtFloat twidth, ...) {
+    RIB_COLLECT(twidth);
+    RiMakeLatLongEnvironmentV(imagefile, reflfile, filterfunc, swidth, twidth, RIB_LIST);
+}
+
+RtVoid RiMakeCubeFaceEnvironmentV(RtString px, RtString nx, RtString py, RtString ny, RtString pz, RtString nz,
+                                  RtString reflfile, RtFloat fov, RtFilterFunc filterfunc, RtFloat swidth,
+                                  RtFloat twidth, RtInt n, RtToken tokens[], RtPointer params[]) {
+    const char* P = "RiMakeCubeFaceEnvironment";
+    const char* given[] = {px, nx, py, ny, pz, nz, reflfile};
+    const char* what[] = {"px", "nx", "py", "ny", "pz", "nz", "reflfile"};
+    std::string_view s[7];
+    for (int i = 0; i < 7; ++i)
+        if (!need(P, given[i], what[i], s[i])) return;
+    const char* f = filterName(filterfunc);
+    if (!f) {
+        report(P, DiagCode::RiUnknownFunction, "the filter is not one of the Ri*Filter functions");
+        return;
+    }
+    const std::string_view fs = f;
+    const Value args[] = {detail::stringValue(s[0]), detail::stringValue(s[1]), detail::stringValue(s[2]),
+                          detail::stringValue(s[3]), detail::stringValue(s[4]), detail::stringValue(s[5]),
+                          detail::stringValue(s[6]), detail::floatValue(fov),   detail::stringValue(fs),
+                          detail::floatValue(swidth), detail::floatValue(twidth)};
+    write(P, RequestId::MakeCubeFaceEnvironment, args, n, tokens, params);
+}
+RtVoid RiMakeCubeFaceEnvironment(RtString px, RtString nx, RtString py, RtString ny, RtString pz, RtString nz,
+                                 RtString reflfile, RtFloat fov, RtFilterFunc filterfunc, RtFloat swidth,
+                                 RtFloat twidth, ...) {
+    RIB_COLLECT(twidth);
+    RiMakeCubeFaceEnvironmentV(px, nx, py, ny, pz, nz, reflfile, fov, filterfunc, swidth, twidth, RIB_LIST);
 }
 RtVoid RiMakeTexture(RtString imagefile, RtString texturefile, RtToken swrap, RtToken twrap, RtFilterFunc filterfunc,
                      RtFloat swidth, RtFloat twidth, ...) {

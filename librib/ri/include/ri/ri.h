@@ -341,6 +341,20 @@ RtVoid RiMakeTexture(RtString imagefile, RtString texturefile, RtToken swrap, Rt
 RtVoid RiMakeTextureV(RtString imagefile, RtString texturefile, RtToken swrap, RtToken twrap,
                       RtFilterFunc filterfunc, RtFloat swidth, RtFloat twidth, RtInt n, RtToken tokens[],
                       RtPointer params[]);
+RtVoid RiMakeBump(RtString imagefile, RtString bumpfile, RtToken swrap, RtToken twrap, RtFilterFunc filterfunc,
+                  RtFloat swidth, RtFloat twidth, ...);
+RtVoid RiMakeBumpV(RtString imagefile, RtString bumpfile, RtToken swrap, RtToken twrap, RtFilterFunc filterfunc,
+                   RtFloat swidth, RtFloat twidth, RtInt n, RtToken tokens[], RtPointer params[]);
+RtVoid RiMakeLatLongEnvironment(RtString imagefile, RtString reflfile, RtFilterFunc filterfunc, RtFloat swidth,
+                                RtFloat twidth, ...);
+RtVoid RiMakeLatLongEnvironmentV(RtString imagefile, RtString reflfile, RtFilterFunc filterfunc, RtFloat swidth,
+                                 RtFloat twidth, RtInt n, RtToken tokens[], RtPointer params[]);
+RtVoid RiMakeCubeFaceEnvironment(RtString px, RtString nx, RtString py, RtString ny, RtString pz, RtString nz,
+                                 RtString reflfile, RtFloat fov, RtFilterFunc filterfunc, RtFloat swidth,
+                                 RtFloat twidth, ...);
+RtVoid RiMakeCubeFaceEnvironmentV(RtString px, RtString nx, RtString py, RtString ny, RtString pz, RtString nz,
+                                  RtString reflfile, RtFloat fov, RtFilterFunc filterfunc, RtFloat swidth,
+                                  RtFloat twidth, RtInt n, RtToken tokens[], RtPointer params[]);
 RtVoid RiMakeShadow(RtString picturefile, RtString texturefile, ...);
 RtVoid RiMakeShadowV(RtString picturefile, RtString texturefile, RtInt n, RtToken tokens[], RtPointer params[]);
 
