@@ -14,6 +14,8 @@ add_subdirectory(model)    # librib::model  graphics state, matrix and vector ty
 add_subdirectory(check)    # librib::check  the validator (ribcheck's rules)
 add_subdirectory(write)    # librib::write  ASCII/binary encoders, formatter
 add_subdirectory(diff)     # librib::diff   ribdiff: normalised request streams compared
+add_subdirectory(api)      # librib::api    typed C++ API generated from requests.def, typed reading
+add_subdirectory(ri)       # librib::ri     RIB output for programs, the RenderMan C binding <ri.h>
 if(LIBRIB_BUILD_IMPORT OR LIBRIB_BUILD_RENDER)
   add_subdirectory(geom)   # librib::geom   polygon triangulation (CGAL lives here only)
 endif()
