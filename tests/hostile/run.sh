@@ -1,7 +1,7 @@
 #!/bin/sh
 # SPDX-License-Identifier: Apache-2.0
 # Runs one tool on one hostile input under limits and checks the bar of issue 12:
-# exit status 0, 1 or 2 (not a signal, not the time limit), at most 16 KiB of diagnostics,
+# exit status 0, 1 or 2 (not a signal, not a time limit), at most 16 KiB of diagnostics,
 # no C0 control byte but \n and \t in diagnostics. Known failures (known_failures.txt,
 # "<input> <tool> <helper>") that still fail exit 77 (CTest: skipped, with the reason);
 # a listed case that passes fails, so its entry gets removed.
@@ -23,17 +23,21 @@ case $tool in
 esac
 
 # 2 GiB of address space (HOSTILE_ADDRESS_LIMIT_KIB: "unlimited" under ASan, which reserves
-# terabytes), 256 MiB per output file, 10 s of wall time (HOSTILE_TIME_LIMIT_S; SIGKILL after).
+# terabytes), 256 MiB per output file, 10 s of CPU time (HOSTILE_TIME_LIMIT_S; SIGXCPU, then
+# SIGKILL) and six times that of wall time. Work is bounded by CPU time, so the verdict does not
+# depend on how loaded the machine is; the wall limit catches a tool blocked without working.
 vlimit=${HOSTILE_ADDRESS_LIMIT_KIB:-2097152}
 tlimit=${HOSTILE_TIME_LIMIT_S:-10}
-( ulimit -v "$vlimit" && ulimit -f 524288 && exec timeout -s KILL "$tlimit" "$@" ) >"$out" 2>"$err"
+wlimit=$((tlimit * 6))
+( ulimit -v "$vlimit" && ulimit -f 524288 && ulimit -t "$tlimit" && exec timeout -s KILL "$wlimit" "$@" ) >"$out" 2>"$err"
 rc=$?
 
 problems=""
 [ "$clean" = --expect-clean ] && [ "$rc" != 0 ] && problems="$problems; a clean input must exit 0, exited $rc"
 case $rc in
     0|1|2) ;;
-    137) problems="$problems; killed after $tlimit s (or out of memory)" ;;
+    137) problems="$problems; killed after $wlimit s of wall time or $tlimit s of CPU time (or out of memory)" ;;
+    152) problems="$problems; used more than $tlimit s of CPU time" ;;
     *) if [ "$rc" -gt 128 ]; then problems="$problems; died of signal $((rc - 128))"
        else problems="$problems; exit status $rc (expected 0, 1 or 2)"; fi ;;
 esac
