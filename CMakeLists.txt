@@ -20,6 +20,12 @@ if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
 option(LIBRIB_BUILD_PYTHON "Python package librib (pybind11)" ${pybind11_FOUND})
+# A sanitized or fuzz-instrumented extension module cannot load into Debian's uninstrumented
+# interpreter (the sanitizer runtimes are not in the process), so those builds leave it out.
+if(LIBRIB_BUILD_PYTHON AND (LIBRIB_SANITIZE OR LIBRIB_FUZZ))
+  message(STATUS "librib: Python package not built in a sanitized or fuzz build")
+  set(LIBRIB_BUILD_PYTHON OFF)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)

@@ -561,11 +561,24 @@ void writeStrings(const char* procedure, RequestId id, const char* const (&given
 }
 
 // Varargs forms: collect, then the V form.
+// RenderMan's ri.h ends many procedures with an RtFloat before the `...` (RiSphere's
+// thetamax), which ISO C leaves undefined for va_start's second argument because a float is
+// promoted. The signatures must stay RenderMan's to be a drop-in; GCC's and Clang's
+// __builtin_va_start only locate the variadic area and ignore that argument's type (C23 drops
+// the argument altogether), so Clang's -Wvarargs is silenced here, and only here.
+#if defined(__clang__)
+#define RIB_VA_START(ap, last)                                     \
+    _Pragma("clang diagnostic push")                               \
+    _Pragma("clang diagnostic ignored \"-Wvarargs\"") va_start(ap, last); \
+    _Pragma("clang diagnostic pop")
+#else
+#define RIB_VA_START(ap, last) va_start(ap, last);
+#endif
 #define RIB_COLLECT(last)             \
     VarList list;                     \
     {                                 \
         va_list ap;                   \
-        va_start(ap, last);           \
+        RIB_VA_START(ap, last)        \
         list.collect(ap);             \
         va_end(ap);                   \
     }
