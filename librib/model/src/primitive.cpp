@@ -412,7 +412,7 @@ void Checker::checkPrimitive(const Call& c) {
         }
         // n >= order >= 1 and n < 2^31: every factor and product fits 64 bits.
         k.vertex = static_cast<std::uint64_t>(nu) * static_cast<std::uint64_t>(nv);
-        k.uniform = static_cast<std::uint64_t>(1 + nu - uo) * static_cast<std::uint64_t>(1 + nv - vo);
+        k.uniform = static_cast<std::uint64_t>(std::int64_t{1} + nu - uo) * static_cast<std::uint64_t>(std::int64_t{1} + nv - vo);
         k.varying = k.faceVarying = k.faceVertex =
             static_cast<std::uint64_t>(std::int64_t{2} + nu - uo) * static_cast<std::uint64_t>(std::int64_t{2} + nv - vo);
         if (!ok) countable = true;
