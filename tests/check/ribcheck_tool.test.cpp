@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "corpus.hpp"
+#include "tool_run.hpp"
 
 namespace fs = std::filesystem;
 using rib::test::projectCorpus;
@@ -25,47 +26,20 @@ using rib::test::readFile;
 
 namespace {
 
-struct Run {
-    int status = -1;
-    std::string out;
-};
-
-std::string quote(const std::string& s) {
-    std::string r = "'";
-    for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return r + "'";
-}
+using Run = rib::test::ToolRun;
+using rib::test::runShell;
+using rib::test::TempDir;
+const auto& quote = rib::test::shellQuote;
 
 /// Runs ribcheck with `args` (already shell-quoted) in `dir`; stderr is discarded unless
 /// `withStderr`.
 Run ribcheck(const std::string& args, const fs::path& dir = fs::current_path(), bool withStderr = false) {
     const std::string cmd = "cd " + quote(dir.string()) + " && " + quote(RIBCHECK_EXE) + " --no-config --color never " + args +
                             (withStderr ? " 2>&1" : " 2>/dev/null");
-    Run r;
-    FILE* p = popen(cmd.c_str(), "r");
-    REQUIRE(p);
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    const int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
+    return runShell(cmd);
 }
 
 fs::path checkCorpus() { return projectCorpus() / "check"; }
-
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / name) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    void write(const std::string& name, const std::string& text) const { std::ofstream(path / name) << text; }
-};
 
 }  // namespace
 
@@ -255,18 +229,12 @@ TEST_CASE("ribcheck reads .ribcheck.toml walking up from each file", "[tool][con
     t.write(".ribcheck.toml", "ignore = [\"out-of-range\"]\n[rules]\nsingular-transform = \"error\"\n");
     t.write("shots/sh010/a.rib", "WorldBegin\nSides 3\nScale 0 1 1\nWorldEnd\n");
     const std::string cmd = quote(RIBCHECK_EXE) + " --color never --format json shots/sh010/a.rib";
-    FILE* p = popen(("cd " + quote(t.path.string()) + " && " + cmd).c_str(), "r");
-    REQUIRE(p);
-    std::string out;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-    const int st = pclose(p);
-    const auto j = nlohmann::json::parse(out);
+    const Run run = runShell("cd " + quote(t.path.string()) + " && " + cmd);
+    const auto j = nlohmann::json::parse(run.out);
     REQUIRE(j["diagnostics"].size() == 1);
     CHECK(j["diagnostics"][0]["rule"] == "singular-transform");
     CHECK(j["diagnostics"][0]["severity"] == "error");
-    CHECK(WEXITSTATUS(st) == 1);
+    CHECK(run.status == 1);
     // A broken config is a usage error.
     t.write("bad.toml", "ignore = 3\n");
     const Run bad = ribcheck("--config bad.toml shots/sh010/a.rib", t.path);

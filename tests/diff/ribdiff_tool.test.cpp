@@ -15,21 +15,16 @@
 #include <nlohmann/json.hpp>
 
 #include "corpus.hpp"
+#include "tool_run.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-    int status = -1;
-    std::string out;
-};
-
-std::string quote(const std::string& s) {
-    std::string r = "'";
-    for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return r + "'";
-}
+using Run = rib::test::ToolRun;
+using rib::test::runShell;
+using rib::test::TempDir;
+const auto& quote = rib::test::shellQuote;
 
 fs::path diffDir() {
     const fs::path d = rib::test::projectCorpus() / "diff";
@@ -41,32 +36,8 @@ fs::path diffDir() {
 Run ribdiff(const std::string& args, bool withStderr = false) {
     const std::string cmd = "cd " + quote(diffDir().string()) + " && " + quote(RIBDIFF_EXE) + " " + args +
                             (withStderr ? " 2>&1" : " 2>/dev/null");
-    Run r;
-    FILE* p = popen(cmd.c_str(), "r");
-    REQUIRE(p);
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    const int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
+    return runShell(cmd);
 }
-
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / name) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    fs::path write(const std::string& name, const std::string& text) const {
-        std::ofstream(path / name, std::ios::binary) << text;
-        return path / name;
-    }
-};
 
 }  // namespace
 
